@@ -16,7 +16,10 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 option(DT3_BUILD_TESTS "Build the dt3 tests" ${PROJECT_IS_TOP_LEVEL})
 option(DT3_BUILD_CLI "Build the dt3 command-line tool" ${PROJECT_IS_TOP_LEVEL})
 option(DT3_BUILD_BENCH "Build the dt3 micro-benchmarks" ${PROJECT_IS_TOP_LEVEL})
+option(DT3_BUILD_PYTHON "Build the dt3 Python module (skipped if pybind11 or NumPy is missing)"
+       ${PROJECT_IS_TOP_LEVEL})
 option(DT3_SANITIZE "Sanitizers to build with: address,undefined or thread (empty: none)" "")
+option(DT3_BUILD_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; scripts/fuzz.sh)" OFF)
 
 find_package(OpenMP REQUIRED)
 
@@ -36,6 +39,12 @@ endif()
 if(DT3_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(DT3_BUILD_PYTHON)  # after enable_testing(): python/ registers its pytest files in CTest
+  add_subdirectory(python)
+endif()
+if(DT3_BUILD_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 if(DT3_BUILD_BENCH)
   find_package(benchmark QUIET)

@@ -1,5 +1,6 @@
 // cmd_triangulate.cpp - `dt3 triangulate POINTS [-o MESH.ele] [--threads N] [--stats FILE|-]`.
 #include <cstdio>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -25,24 +26,36 @@ void write_stats(const std::string& path, const Stats& st) {
     write_text(path, st.json() + "\n");
 }
 
-void write_mesh(const std::string& path, const std::vector<double>& xyz, const Triangulation& tri) {
-  std::string stem = tetgen_stem(path);
-  std::vector<std::int64_t> neigh(tri.neighbors.begin(), tri.neighbors.end());
-  write_node(stem + ".node", xyz.data(), xyz.size() / 3);
-  write_ele(stem + ".ele", tri.tets.data(), tri.size());
-  write_neigh(stem + ".neigh", neigh.data(), tri.size());
+// Fails before the (long) triangulation when an output could never be written: its directory
+// is missing, or the name is taken by a directory. The writers check again at the end.
+void check_output(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::path dir = fs::path(path).parent_path();
+  if (dir.empty()) dir = ".";
+  if (!fs::is_directory(dir, ec))
+    throw Error(ErrorCode::kIo,
+                path + ": cannot write: directory " + dir.string() + " does not exist");
+  if (fs::is_directory(path, ec))
+    throw Error(ErrorCode::kIo, path + ": cannot write: it is a directory");
 }
 
 int run(const TriangulateArgs& a) {
   if (a.threads < 0 || a.threads > 1024)
     throw Error(ErrorCode::kUsage, "--threads must be in 0..1024 (0 = all cores)");
+  const std::string stem = a.mesh.empty() ? "" : tetgen_stem(a.mesh);
+  if (!stem.empty())
+    for (const char* ext : {".node", ".ele", ".neigh"}) check_output(stem + ext);
+  if (!a.stats.empty() && a.stats != "-") check_output(a.stats);
   std::vector<double> xyz = read_points(a.points);
   Options opt;
   opt.threads = a.threads;
   opt.check = a.check;
   Triangulation tri = triangulate(xyz.data(), xyz.size() / 3, opt);
   const Stats& st = tri.stats;
-  if (!a.mesh.empty()) write_mesh(a.mesh, xyz, tri);
+  if (!stem.empty())
+    write_tetgen_mesh(stem, xyz.data(), xyz.size() / 3, tri.tets.data(), tri.neighbors.data(),
+                      tri.size());
   if (!a.stats.empty()) write_stats(a.stats, st);
   std::FILE* out = a.stats == "-" ? stderr : stdout;
   std::fprintf(out,

@@ -3,11 +3,13 @@
 #include <cstdio>
 #include <exception>
 #include <new>
+#include <stdexcept>
 
 #include "commands.hpp"
 #include "dt3/error.hpp"
 
 int main(int argc, char** argv) {
+  dt3::cli::install_interrupt_cleanup();
   CLI::App app{"dt3: exact parallel 3D Delaunay triangulation"};
   app.require_subcommand(1);
   dt3::cli::Runner generate = dt3::cli::add_generate(app);
@@ -31,7 +33,12 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "dt3: %s\n", e.what());
     return e.exit_code();
   } catch (const std::bad_alloc&) {
-    std::fprintf(stderr, "dt3: out of memory\n");
+    std::fprintf(stderr,
+                 "dt3: out of memory (an allocation failed): try fewer points or more memory\n");
+    return static_cast<int>(dt3::ErrorCode::kResources);
+  } catch (const std::length_error& e) {
+    std::fprintf(stderr, "dt3: out of memory: a size beyond what can be allocated (%s)\n",
+                 e.what());
     return static_cast<int>(dt3::ErrorCode::kResources);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "dt3: internal error: %s\n", e.what());

@@ -3,7 +3,8 @@
 # Safe to run repeatedly; needs root (or sudo) on a fresh Debian 12 machine.
 set -euo pipefail
 pkgs=(build-essential cmake ninja-build libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
-      libomp-dev libgmp-dev libcgal-dev libtbb-dev clang)
+      libomp-dev libgmp-dev libcgal-dev libtbb-dev clang libclang-rt-14-dev
+      pybind11-dev python3-dev python3-numpy python3-scipy python3-pytest)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

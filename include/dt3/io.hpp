@@ -56,8 +56,8 @@ void write_ele(const std::string& path, const std::uint32_t* tets, std::size_t m
 
 // .neigh: "<#tets> 4" then "<i> t1 t2 t3 t4"; t_k opposite corner k, -1 for none.
 // neighbors holds 4 entries per tet, 0-based, -1 for the hull (any negative entry is written
-// as -1). read_neigh returns the same layout; a neighbour number below the base other than -1
-// is kInvalidInput.
+// as -1). read_neigh returns the same layout; a neighbour number below the base other than -1,
+// or beyond the file's last tet, is kInvalidInput.
 void write_neigh(const std::string& path, const std::int64_t* neighbors, std::size_t m,
                  int first_index = 0);
 std::vector<std::int64_t> read_neigh(const std::string& path);
@@ -65,11 +65,26 @@ std::vector<std::int64_t> read_neigh(const std::string& path);
 // .node with the given index base.
 void write_node(const std::string& path, const double* xyz, std::size_t n, int first_index = 0);
 
+// The three files of a triangulation, stem.node / stem.ele / stem.neigh, written together: all
+// three are complete before any is renamed into place, none is renamed unless all can be,
+// and a rename that still fails removes the ones already renamed, so a failure never leaves
+// a mix of old and new files. neighbors: 4 per tet, as in Triangulation (-1 on the hull).
+void write_tetgen_mesh(const std::string& stem, const double* xyz, std::size_t n,
+                       const std::uint32_t* tets, const std::int32_t* neighbors, std::size_t m,
+                       int first_index = 0);
+
 // Given "foo.ele" or "foo" returns "foo" (the stem TetGen's sibling files share). Only the
 // TetGen extensions .node .ele .neigh .face .edge are stripped: "foo.1.ele" gives "foo.1".
 std::string tetgen_stem(const std::string& path);
 
 // Writes `text` to path atomically (temporary name, then rename), like every writer above.
 void write_text(const std::string& path, const std::string& text);
+
+// For a process being interrupted (SIGINT, SIGTERM): removes the temporary file of every write
+// in progress and makes every later write or rename in this process fail with kIo, so the
+// outputs stay as they were before the run. Takes a lock (waiting for a rename in progress to
+// finish), so call it from a thread, not from inside a signal handler; the dt3 command runs
+// it on a thread that waits for those signals, then dies of the signal.
+void abandon_writes_in_progress();
 
 }  // namespace dt3

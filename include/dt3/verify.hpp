@@ -12,8 +12,10 @@
 //
 // Those checks alone do not prove the tets cover the hull exactly once (two tets sharing only a
 // vertex pass all of them, Euler characteristic included), so the verifier adds one more: it
-// takes a probe point strictly inside one tet and checks that no other tet's closure holds it
-// and that it lies strictly on the inner side of every hull facet's plane. src/verify/verify.cpp
+// takes a probe point strictly inside one tet (symbolic, infinitesimally close to one of its
+// vertices, so it exists even where no double lies strictly inside: src/verify/cover_checks.cpp)
+// and checks that no other tet's closure holds it and that it lies strictly on the inner side
+// of every hull facet's plane. src/verify/verify.cpp
 // gives the argument that all checks together imply a Delaunay triangulation of the hull.
 //
 // Throws dt3::Error: kInvalidInput when a coordinate is outside the exact predicates' supported
@@ -55,7 +57,7 @@ struct VerifyReport {
                                             // either side of the edge (allowed, counted)
   std::size_t duplicate_vertices = 0;       // vertex ids whose point exactly equals another
                                             // vertex's (one location used under two ids)
-  bool probe_found = false;                 // a point strictly inside some tet was found
+  bool probe_found = false;                 // some tet is positive, so the probe exists
   std::size_t tets_covering_probe = 0;      // tets whose closure holds the probe (must be 1)
   std::size_t hull_facets_not_facing_probe = 0;  // hull facets without the probe strictly on
                                                  // their inner side (must be 0)

@@ -3,6 +3,11 @@
 // Bytes go to "<path>.tmp.<pid>" in the same directory (so the final rename stays on one file
 // system and is atomic) and commit() renames that over <path>. Any failure, or destruction
 // before commit(), removes the temporary, so a reader never sees a partial file.
+//
+// Every temporary is listed in a process-wide registry from before it is created until it is
+// renamed or removed, so abandon_writes_in_progress() (dt3/io.hpp) can remove them all when
+// the process is interrupted; renames hold the registry's lock, so an interruption sees each
+// file either still temporary or already in place, never half way.
 #pragma once
 
 #include <charconv>
@@ -33,6 +38,12 @@ class AtomicFile {
   void put_raw(const void* data, std::size_t size);
   // Flushes, closes and renames over the final path; throws kIo naming that path.
   void commit();
+  // Flushes and closes, keeping the temporary for commit_all(); throws kIo naming the path.
+  void finish();
+  // Renames finished files over their paths as one step: none is renamed unless every target
+  // can take it (a directory cannot), and if a rename still fails the files already renamed
+  // are removed again, so the set is never a mix of old and new. Throws kIo naming the file.
+  static void commit_all(AtomicFile* const* files, std::size_t count);
 
   const std::string& path() const { return path_; }
   const std::string& temp_path() const { return temp_; }
@@ -53,6 +64,7 @@ class AtomicFile {
   std::string path_;
   std::string temp_;
   int fd_ = -1;
+  bool pending_ = true;  // the temporary exists (or is about to) and is not renamed yet
   std::unique_ptr<char[]> buf_;
   std::size_t used_ = 0;
 };

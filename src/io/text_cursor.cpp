@@ -14,6 +14,13 @@ constexpr std::size_t kChunk = std::size_t{1} << 22;
 
 bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
 
+// A file smaller than a chunk gets a buffer one byte larger than itself, so the first read
+// already sees the end (a short read) and a 100-byte file does not cost a 4 MB allocation.
+// Unknown sizes (pipes) and files that grow after the stat fall back on refill()'s doubling.
+std::size_t initial_capacity(std::uint64_t size_hint) {
+  return size_hint > 0 && size_hint < kChunk ? static_cast<std::size_t>(size_hint) + 1 : kChunk;
+}
+
 }  // namespace
 
 std::string quote_bytes(const char* s, std::size_t n) {
@@ -35,7 +42,9 @@ std::string quote_bytes(const char* s, std::size_t n) {
 }
 
 TextCursor::TextCursor(const std::string& path)
-    : file_(path), buf_(std::make_unique_for_overwrite<char[]>(kChunk)), capacity_(kChunk) {
+    : file_(path),
+      buf_(std::make_unique_for_overwrite<char[]>(initial_capacity(file_.size_hint()))),
+      capacity_(initial_capacity(file_.size_hint())) {
   data_end_ = next_ = buf_.get();
 }
 

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "dt3/error.hpp"
+#include "parallel/memory.hpp"
 #include "predicates/predicates.hpp"
 
 namespace dt3 {
@@ -18,19 +19,23 @@ void TetMesh::set_tet(TetId t, VertexId a, VertexId b, VertexId c, VertexId d) {
   v[3] = d;
 }
 
-void TetMesh::resize(std::size_t slots) {
+void check_tet_slots(std::size_t slots) {
   if (slots > kMaxTets)
     throw Error(ErrorCode::kResources,
                 "mesh needs " + std::to_string(slots) + " tets, more than the supported " +
                     std::to_string(kMaxTets) + " (32-bit facet links)");
+}
+
+void TetMesh::resize(std::size_t slots) {
+  check_tet_slots(slots);
   std::size_t old = size();
-  data_.resize(8 * slots, kDeadVertex);
+  grow_to(data_, 8 * slots, kDeadVertex);
   for (std::size_t t = old; t < slots; ++t)
     for (int f = 0; f < 4; ++f) data_[8 * t + 4 + f] = kNoFacet;
 }
 
 void TetMesh::reserve(std::size_t slots) {
-  data_.reserve(8 * std::min(slots, kMaxTets));
+  reserve_huge(data_, 8 * std::min(slots, kMaxTets));
 }
 
 int local_index(const TetMesh& mesh, TetId t, VertexId v) {

@@ -88,6 +88,9 @@ class TetMesh {
   void resize(std::size_t slots);
   void reserve(std::size_t slots);
   void kill(TetId t) { data_[8 * std::size_t{t}] = kDeadVertex; }
+  // Takes over a whole new set of records (8 words per tet), e.g. after a renumbering.
+  void assign_records(std::vector<std::uint32_t>&& records) { data_ = std::move(records); }
+  std::size_t capacity() const { return data_.capacity() / 8; }
 
   // Every record, for tests that compare whole meshes.
   const std::vector<std::uint32_t>& records() const { return data_; }
@@ -95,6 +98,10 @@ class TetMesh {
  private:
   std::vector<std::uint32_t> data_;
 };
+
+// Throws dt3::Error(kResources) when `slots` tets exceed kMaxTets (32-bit facet links);
+// TetMesh::resize calls it before it allocates, and tests call it with sizes never allocated.
+void check_tet_slots(std::size_t slots);
 
 // Local index (0..3) of vertex v in tet t, or -1.
 int local_index(const TetMesh& mesh, TetId t, VertexId v);

@@ -30,6 +30,18 @@ void parallel_for(const Runtime& rt, std::size_t n, F&& f) {
   for (std::size_t i = 0; i < n; ++i) f(i);
 }
 
+// Runs task(k) for k < tasks, each on its own thread (for work split into one part per
+// thread, e.g. spatial ranges).
+template <class F>
+void parallel_tasks(const Runtime& rt, int tasks, F&& task) {
+  if (tasks <= 1 || rt.threads <= 1) {
+    for (int k = 0; k < tasks; ++k) task(k);
+    return;
+  }
+#pragma omp parallel for schedule(static, 1) num_threads(tasks)
+  for (int k = 0; k < tasks; ++k) task(k);
+}
+
 // Exclusive prefix sum of count(i) for i < n into offsets[0..n]; returns the total.
 template <class Count>
 std::size_t exclusive_scan(const Runtime& rt, std::size_t n, Count&& count,

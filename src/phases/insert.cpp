@@ -18,6 +18,7 @@
 //            v1
 #include <cstring>
 
+#include "parallel/memory.hpp"
 #include "phases/conflict.hpp"
 #include "phases/state.hpp"
 
@@ -34,10 +35,16 @@ void DelaunayState::allocate(std::size_t k, std::vector<TetId>& out) {
     mesh.resize(first + extra);
     for (std::size_t i = 0; i < extra; ++i) out.push_back(static_cast<TetId>(first + i));
   }
-  if (owner.size() < mesh.size()) {
-    vote.resize(mesh.size(), 0);
-    owner.resize(mesh.size(), -1);
-  }
+  grow_to(vote, mesh.size(), std::uint64_t{0});
+  grow_to(owner, mesh.size(), std::int32_t{-1});
+}
+
+TetId DelaunayState::grow(std::size_t k) {
+  const std::size_t first = mesh.size();
+  mesh.resize(first + k);
+  grow_to(vote, mesh.size(), std::uint64_t{0});
+  grow_to(owner, mesh.size(), std::int32_t{-1});
+  return static_cast<TetId>(first);
 }
 
 namespace {
@@ -170,7 +177,7 @@ TetId relocate_in_split(const DelaunayState& s, const Split& sp, const double* q
 
 }  // namespace
 
-std::size_t insertion_round(DelaunayState& s, std::vector<TetId>& touched) {
+std::size_t insertion_round(DelaunayState& s, ActiveSet& touched) {
   const std::size_t np = s.pending.size();
   parallel_for(s.rt, np, [&](std::size_t i) {  // several points of one tet reset its vote
     std::atomic_ref<std::uint64_t>(s.vote[s.loc[s.pending[i]]]).store(0, std::memory_order_relaxed);
@@ -218,9 +225,13 @@ std::size_t insertion_round(DelaunayState& s, std::vector<TetId>& touched) {
       s.rt, np, [&](std::size_t i) { return s.loc[s.pending[i]] != kInserted; },
       [&](std::size_t i) { return s.pending[i]; }, rest, s.scan);
   s.pending.swap(rest);
-  touched.resize(4 * k);
+  // The inner facets of a split are locally Delaunay (p lies inside t's circumsphere, so
+  // child i's sphere leaves out v_i on its side), so each child tests only its outer facet i.
+  touched.tets.resize(4 * k);
+  touched.masks.resize(4 * k);
   parallel_for(s.rt, k, [&](std::size_t w) {
-    for (int i = 0; i < 4; ++i) touched[4 * w + i] = splits[w].child[i];
+    for (int i = 0; i < 4; ++i)
+      touched.tets[4 * w + i] = splits[w].child[i], touched.masks[4 * w + i] = std::uint8_t(1u << i);
   });
   return k;
 }

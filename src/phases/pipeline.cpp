@@ -12,7 +12,10 @@
 
 #include "dt3/error.hpp"
 #include "dt3/triangulate.hpp"
+#include "mesh/tet_order.hpp"
+#include "parallel/memory.hpp"
 #include "phases/conflict.hpp"
+#include "phases/memory_budget.hpp"
 #include "phases/repair.hpp"
 #include "phases/state.hpp"
 
@@ -70,9 +73,33 @@ void count_bad(const DelaunayState& s, Stats& st) {
   st.nondelaunay_points_after_flip = verts.size();
 }
 
+// Renumbers the tets for locality (mesh/tet_order.hpp) and carries over the tet ids the
+// state holds: each pending point's tet and the suspects. Dead slots are gone afterwards.
+void reorder(DelaunayState& s) {
+  std::vector<TetId> new_id;
+  sort_tets_by_vertex(s.rt, s.mesh, new_id);
+  parallel_for(s.rt, s.pending.size(), [&](std::size_t i) {
+    VertexId v = s.pending[i];
+    s.loc[v] = new_id[s.loc[v]];
+  });
+  std::vector<TetId> kept;
+  for (TetId t : s.suspects)
+    if (t < new_id.size() && new_id[t] != kNoTet) kept.push_back(new_id[t]);
+  s.suspects.swap(kept);
+  s.free_slots.clear();
+}
+
 void rounds(DelaunayState& s, const Options& opt, Stats& st) {
-  std::vector<TetId> touched;
+  ActiveSet touched;
+  std::size_t sorted_at = 0;  // mesh size at the last renumbering
   for (;;) {
+    if (s.mesh.size() >= 65536 && 2 * s.mesh.size() >= 3 * sorted_at) {
+      auto tr = Clock::now();
+      reorder(s);
+      sorted_at = s.mesh.size();
+      st.seconds_insert += since(tr);
+      check(s, opt, "renumbering");
+    }
     auto ti = Clock::now();
     std::size_t k = insertion_round(s, touched);
     st.seconds_insert += since(ti);
@@ -98,6 +125,8 @@ void output(const DelaunayState& s, Triangulation& tri) {
   };
   std::vector<std::uint32_t> scan;
   std::size_t m = exclusive_scan(s.rt, slots, [&](std::size_t t) { return real(t) ? 1u : 0u; }, scan);
+  reserve_huge(tri.tets, 4 * m);
+  reserve_huge(tri.neighbors, 4 * m);
   tri.tets.resize(4 * m);
   tri.neighbors.resize(4 * m);
   parallel_for(s.rt, slots, [&](std::size_t t) {
@@ -114,6 +143,8 @@ void output(const DelaunayState& s, Triangulation& tri) {
 }  // namespace
 
 Triangulation triangulate(const double* xyz, std::size_t n, const Options& opt) {
+  // Index and memory limits before any allocation; allocation failures become kResources.
+  if (std::optional<Triangulation> done = guarded_entry(xyz, n, opt)) return std::move(*done);
   auto start = Clock::now();
   Triangulation tri;
   Stats& st = tri.stats;

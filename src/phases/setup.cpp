@@ -12,6 +12,7 @@
 
 #include "dt3/error.hpp"
 #include "order/radix_sort.hpp"
+#include "parallel/memory.hpp"
 #include "phases/conflict.hpp"
 #include "phases/state.hpp"
 
@@ -87,6 +88,7 @@ void sort_and_merge(DelaunayState& s, const double* xyz, std::size_t n, Triangul
     tri.vertex_map[keyed[i].index] = s.orig.back();
   }
   tri.duplicates = n - s.orig.size();
+  reserve_huge(s.pts, 3 * s.orig.size());
   s.pts.resize(3 * s.orig.size());
   parallel_for(s.rt, s.orig.size(), [&](std::size_t v) {
     for (int k = 0; k < 3; ++k) s.pts[3 * v + k] = xyz[3 * std::size_t{s.orig[v]} + k];
@@ -153,6 +155,14 @@ void first_tetrahedron(const DelaunayState& s, VertexId out[4]) {
 
 // Tet 0 = the first tetrahedron; tets 1..4 = the ghosts on its facets.
 void build_first_mesh(DelaunayState& s, const VertexId v[4]) {
+  // A Delaunay tetrahedralization of random points has about 6.8 tets per point (fewer for
+  // most structured inputs); reserving that once spares the copies and faults of regrowth.
+  const std::size_t expected = s.vertices() * 7 + 4096;
+  s.mesh.reserve(expected);
+  reserve_huge(s.vote, expected);
+  reserve_huge(s.owner, expected);
+  reserve_huge(s.flip_vote, expected);
+  reserve_huge(s.flip_epoch, expected);
   s.mesh.resize(5);
   s.mesh.set_tet(0, v[0], v[1], v[2], v[3]);
   TetId all[5] = {0, 1, 2, 3, 4};

@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <atomic>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "dt3/triangulate.hpp"
@@ -16,6 +17,17 @@ namespace dt3 {
 inline constexpr TetId kInserted = 0xFFFFFFFFu;  // loc of a vertex already in the mesh
 inline constexpr double kOrigin[3] = {0, 0, 0};
 
+// Tets the next flip pass tests, each with the mask of its facets that may be non-Delaunay.
+struct ActiveSet {
+  std::vector<TetId> tets;
+  std::vector<std::uint8_t> masks;
+};
+
+struct FlipWork;  // flip.cpp's working lists, kept across rounds
+struct FlipWorkDeleter {
+  void operator()(FlipWork* w) const;
+};
+
 struct DelaunayState {
   Runtime rt;
   InsertionRule rule = InsertionRule::kCircumcenter;
@@ -27,7 +39,7 @@ struct DelaunayState {
 
   std::vector<TetId> loc;             // per vertex: the tet holding it, or kInserted
   std::vector<std::uint8_t> nonstrict;  // per vertex: lies on the boundary of loc (no 1-4)
-  std::vector<VertexId> pending;      // vertices not yet inserted
+  std::vector<VertexId> pending;      // vertices not yet inserted, by id
   std::vector<TetId> suspects;        // tets left with an unflippable non-Delaunay facet
 
   // Scratch sized to the mesh, reused across rounds.
@@ -35,9 +47,9 @@ struct DelaunayState {
   std::vector<std::int32_t> owner;    // per tet: index of the split/flip consuming it, or -1
   std::vector<std::uint32_t> scan;
   std::vector<std::uint32_t> flip_vote;  // per tet: lowest candidate id touching it
-  std::vector<FacetRef> remap;           // per old facet of a flipped tet: where it went
-  std::vector<std::uint32_t> active_pass; // per tet: the last flip pass it was active in
-  std::uint32_t pass_counter = 0;
+  std::vector<std::uint8_t> flip_epoch;  // per tet: (flip phase number mod 256) that last wrote it
+  std::uint32_t flip_phases = 0;
+  std::unique_ptr<FlipWork, FlipWorkDeleter> flip_work;
 
   // Point location fallbacks (a point not among the candidate tets): walks, and full scans
   // when a walk fails on a mesh that is not yet Delaunay.
@@ -48,17 +60,21 @@ struct DelaunayState {
 
   // Takes k slots (dead ones first), growing the mesh and the per-tet scratch arrays.
   void allocate(std::size_t k, std::vector<TetId>& out);
+  // Appends k dead slots (growing the scratch arrays too); returns the first.
+  TetId grow(std::size_t k);
 };
 
 // Set-up: validates, sorts and deduplicates the input, builds the first tetrahedron and its
 // four ghosts, and locates every other point. Fills tri.vertex_map / tri.duplicates.
 void setup_phase(DelaunayState& s, const double* xyz, std::size_t n, Triangulation& tri);
 
-// One insertion round; returns the number of points inserted. The new tets go to `touched`.
-std::size_t insertion_round(DelaunayState& s, std::vector<TetId>& touched);
+// One insertion round; returns the number of points inserted. The new tets go to `touched`,
+// each with its outer facet (the one the split did not make) as the facet to test.
+std::size_t insertion_round(DelaunayState& s, ActiveSet& touched);
 
-// Flips until no facet among `active` (and the tets the flips create) can flip.
-void flip_phase(DelaunayState& s, std::vector<TetId>& active, RoundStats& stats);
+// Flips until no facet among `active` (and the tets the flips create) can flip, then moves
+// every pending point whose tet changed to the tet that now holds it.
+void flip_phase(DelaunayState& s, ActiveSet& active, RoundStats& stats);
 
 // The tet among cands[0..k) that holds q (inside a real tet, or strictly beyond a ghost's hull
 // facet), else by walking from cands[0], else by a scan of all tets. *on_boundary tells whether

@@ -1,12 +1,16 @@
 // cover_checks.cpp - the probe that turns the local checks into "the tets cover the hull once".
 //
-// The probe o is the rounded centroid of the first positive tet that holds it strictly inside
-// (tested exactly). Then: (1) o must lie in the closure of no other tet, so the tets cover o
-// exactly once and the hull surface winds once around o; (2) o must lie strictly on the inner
-// side of every hull facet. See verify.cpp for why these, with the local checks, suffice.
+// The probe o lies strictly inside the first positive tet t = (v0, v1, v2, v3). Then: (1) o
+// must lie in the closure of no other tet, so the tets cover o exactly once and the hull
+// surface winds once around o; (2) o must lie strictly on the inner side of every hull facet.
+// See verify.cpp for why these, with the local checks, suffice.
 //
-// These tests use the semi-static free predicates, not ctx.pred: o is a constructed point, and
-// the static filter's bound only covers points inside the input's bounding box.
+// o is symbolic: o = v0 + e1 (v1 - v0) + e2 (v2 - v0) + e3 (v3 - v0) with 1 >> e1 >> e2 >> e3 > 0
+// infinitesimal, a real point strictly inside t. orient3d is affine in each argument, so with o
+// in one slot its value is (1 - e1 - e2 - e3) S0 + e1 S1 + e2 S2 + e3 S3, Si the value with vi
+// in that slot: its sign is the first nonzero sign of S0, S1, S2, S3, exact orient3d of input
+// points only. A constructed point (the rounded centroid) need not exist: when the points are
+// one ulp apart, as in a lattice of adjacent doubles, no double lies strictly inside any tet.
 #include <algorithm>
 
 #include "verify/stages.hpp"
@@ -15,47 +19,59 @@ namespace dt3::verifier {
 
 namespace {
 
+// The corners of the probe's tet, v0 first (o is infinitesimally close to v0).
+struct Probe {
+  const double* corner[4];
+};
+
+// Sign of orient3d(q) with the probe in place of q[slot].
+Sign orient_with_probe(const VerifyContext& ctx, const double* const q_in[4], int slot,
+                       const Probe& o) {
+  const double* q[4] = {q_in[0], q_in[1], q_in[2], q_in[3]};
+  for (const double* c : o.corner) {
+    q[slot] = c;
+    const Sign s = ctx.pred.orient3d(q[0], q[1], q[2], q[3]);
+    if (s != Sign::kZero) return s;
+  }
+  return Sign::kZero;
+}
+
 // Signs of orient3d with o in place of each corner: all positive iff o is strictly inside a
 // positive tet, all non-negative iff o is in its closure.
-bool inside(const VerifyContext& ctx, const std::uint32_t* v, const double* o, bool strictly) {
+bool inside(const VerifyContext& ctx, const std::uint32_t* v, const Probe& o, bool strictly) {
   const double* p[4] = {ctx.point(v[0]), ctx.point(v[1]), ctx.point(v[2]), ctx.point(v[3])};
   for (int j = 0; j < 4; ++j) {
-    const double* q[4] = {p[0], p[1], p[2], p[3]};
-    q[j] = o;
-    const Sign s = orient3d(q[0], q[1], q[2], q[3]);
+    const Sign s = orient_with_probe(ctx, p, j, o);
     if (s == Sign::kNegative || (strictly && s == Sign::kZero)) return false;
   }
   return true;
 }
 
-bool in_box(const VerifyContext& ctx, const std::uint32_t* v, const double* o) {
+// A cheap filter: o is within an infinitesimal of v0, so a tet whose closed box misses v0
+// cannot hold o.
+bool in_box(const VerifyContext& ctx, const std::uint32_t* v, const Probe& o) {
   for (int i = 0; i < 3; ++i) {
     double lo = ctx.point(v[0])[i], hi = lo;
     for (int k = 1; k < 4; ++k) {
       lo = std::min(lo, ctx.point(v[k])[i]);
       hi = std::max(hi, ctx.point(v[k])[i]);
     }
-    if (o[i] < lo || o[i] > hi) return false;
+    if (o.corner[0][i] < lo || o.corner[0][i] > hi) return false;
   }
   return true;
 }
 
-// Index of the probe's tet, or ctx.m when no tet holds its rounded centroid strictly.
-std::size_t find_probe(const VerifyContext& ctx, double o[3]) {
+// Index of the probe's tet (the first positive one), or ctx.m when there is none.
+std::size_t find_probe(const VerifyContext& ctx, Probe& o) {
   for (std::size_t t = 0; t < ctx.m; ++t) {
     if (ctx.state[t] != kTetPositive) continue;
-    const std::uint32_t* v = ctx.tet(t);
-    for (int i = 0; i < 3; ++i) {
-      o[i] =
-          ((ctx.point(v[0])[i] + ctx.point(v[1])[i]) + (ctx.point(v[2])[i] + ctx.point(v[3])[i])) *
-          0.25;
-    }
-    if (inside(ctx, v, o, true)) return t;
+    for (int k = 0; k < 4; ++k) o.corner[k] = ctx.point(ctx.tet(t)[k]);
+    return t;
   }
   return ctx.m;
 }
 
-std::size_t count_covering(const VerifyContext& ctx, const double* o, std::size_t probe,
+std::size_t count_covering(const VerifyContext& ctx, const Probe& o, std::size_t probe,
                            ProblemList& problems) {
   std::size_t covering = 0;
   const long long m = static_cast<long long>(ctx.m);
@@ -78,7 +94,7 @@ std::size_t count_covering(const VerifyContext& ctx, const double* o, std::size_
 }
 
 std::size_t count_facing_away(const VerifyContext& ctx, const std::vector<std::uint32_t>& refs,
-                              const double* o, ProblemList& problems) {
+                              const Probe& o, ProblemList& problems) {
   std::size_t away = 0;
   const long long h = static_cast<long long>(refs.size());
 #pragma omp parallel num_threads(ctx.threads) reduction(+ : away)
@@ -88,7 +104,8 @@ std::size_t count_facing_away(const VerifyContext& ctx, const std::vector<std::u
     for (long long i = 0; i < h; ++i) {
       std::uint32_t f[3];
       ctx.facet(refs[i], f);
-      if (orient3d(ctx.point(f[0]), ctx.point(f[1]), ctx.point(f[2]), o) == Sign::kPositive) {
+      const double* q[4] = {ctx.point(f[0]), ctx.point(f[1]), ctx.point(f[2]), nullptr};
+      if (orient_with_probe(ctx, q, 3, o) == Sign::kPositive) {
         continue;
       }
       ++away;
@@ -105,7 +122,7 @@ std::size_t count_facing_away(const VerifyContext& ctx, const std::vector<std::u
 
 void check_cover(const VerifyContext& ctx, const std::vector<std::uint32_t>& hull_refs,
                  VerifyReport& report, ProblemList& problems) {
-  double o[3];
+  Probe o{};
   const std::size_t probe = find_probe(ctx, o);
   report.probe_found = probe < ctx.m;
   if (!report.probe_found) {

@@ -111,7 +111,7 @@ std::string describe(const Problem& p, const VerifyContext& ctx) {
       return point_text(ctx, p.index) + " is a vertex and so is the equal point " +
              std::to_string(p.other);
     case ProblemKind::kNoProbe:
-      return "no tet has its rounded centroid strictly inside it: cannot check the covering";
+      return "no tet is positive: no probe point, cannot check the covering";
     case ProblemKind::kProbeCovered:
       return tet_text(ctx, p.index) + " overlaps " + tet_text(ctx, p.other) +
              " (both hold that tet's probe point)";

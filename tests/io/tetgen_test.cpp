@@ -163,6 +163,29 @@ TEST(Neigh, RejectsBadFiles) {
                {"x.neigh:3:", "more tets"});
 }
 
+// Found by fuzz/fuzz_read_neigh: a neighbour near INT64_MAX was accepted and then overflowed
+// write_neigh's base 1. A number past the last tet is no tet; a lying header still wins.
+TEST(Neigh, NeighbourBeyondTheLastTetIsInvalid) {
+  ScratchDir dir;
+  write_bytes(dir.file("i.neigh"), "1 4\n0 9223372036854775807 -1 -1 -1\n");
+  expect_error([&] { read_neigh(dir.file("i.neigh")); }, ErrorCode::kInvalidInput,
+               {"i.neigh:2:", "neighbor number 9223372036854775807", "beyond the last of the 1"});
+  write_bytes(dir.file("o.neigh"), "2 4\n1 2 -1 -1 -1\n2 -1 3 -1 -1\n");
+  expect_error([&] { read_neigh(dir.file("o.neigh")); }, ErrorCode::kInvalidInput,
+               {"o.neigh:3:", "neighbor number 3", "index base 1"});
+  write_bytes(dir.file("l.neigh"), "1 4\n0 -1 -1 -1 1\n1 0 -1 -1 -1\n");
+  expect_error([&] { read_neigh(dir.file("l.neigh")); }, ErrorCode::kFormat,
+               {"l.neigh:3:", "more tets"});
+}
+
+// Found by fuzz/fuzz_read_ele: subtracting the base from INT64_MIN overflowed (UB).
+TEST(Ele, VertexNumberNearInt64MinIsInvalid) {
+  ScratchDir dir;
+  write_bytes(dir.file("m.ele"), "1 4 0\n1 -9223372036854775808 0 1 2\n");
+  expect_error([&] { read_ele(dir.file("m.ele")); }, ErrorCode::kInvalidInput,
+               {"m.ele:2:", "vertex number -9223372036854775808"});
+}
+
 TEST(TetgenWriters, RejectIndexBaseOtherThanZeroOrOne) {
   ScratchDir dir;
   expect_error([&] { write_ele(dir.file("m.ele"), kTets.data(), 3, 2); }, ErrorCode::kUsage,

@@ -8,6 +8,7 @@
 #include "dt3/generate.hpp"
 #include "dt3/triangulate.hpp"
 #include "dt3/verify.hpp"
+#include "support/test_scale.hpp"
 
 namespace dt3 {
 namespace {
@@ -43,9 +44,15 @@ void check_threads(Distribution d, std::size_t n) {
   }
 }
 
-TEST(Parallel, UniformSameTetsForEveryThreadCount) { check_threads(Distribution::kUniform, 20000); }
-TEST(Parallel, GridSameTetsForEveryThreadCount) { check_threads(Distribution::kGrid, 20000); }
-TEST(Parallel, SphereSameTetsForEveryThreadCount) { check_threads(Distribution::kSphere, 10000); }
+TEST(Parallel, UniformSameTetsForEveryThreadCount) {
+  check_threads(Distribution::kUniform, test::scaled(20000));
+}
+TEST(Parallel, GridSameTetsForEveryThreadCount) {
+  check_threads(Distribution::kGrid, test::scaled(20000));
+}
+TEST(Parallel, SphereSameTetsForEveryThreadCount) {
+  check_threads(Distribution::kSphere, test::scaled(10000));
+}
 TEST(Parallel, LatticeSameTetsForEveryThreadCount) { check_threads(Distribution::kLattice, 2744); }
 
 }  // namespace

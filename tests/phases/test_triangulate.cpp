@@ -10,6 +10,7 @@
 #include "dt3/triangulate.hpp"
 #include "dt3/verify.hpp"
 #include "support/cgal_dt.hpp"
+#include "support/test_scale.hpp"
 
 namespace dt3 {
 namespace {
@@ -46,12 +47,13 @@ class Distributions : public ::testing::TestWithParam<Case> {};
 
 TEST_P(Distributions, VerifiesAndMatchesCgal) {
   const Case c = GetParam();
-  std::vector<double> xyz = generate_points(c.dist, c.n, 7);
+  const std::size_t n = test::scaled(c.n);  // the name keeps c.n: it is fixed at discovery
+  std::vector<double> xyz = generate_points(c.dist, n, 7);
   Triangulation tri = run(xyz);
   expect_verified(xyz, tri);
   expect_neighbors_consistent(tri);
   // The perturbation is CGAL's, so the tets agree even on degenerate input (grid).
-  std::vector<std::uint32_t> cgal = test::cgal_delaunay(xyz.data(), c.n);
+  std::vector<std::uint32_t> cgal = test::cgal_delaunay(xyz.data(), n);
   EXPECT_EQ(test::canonical_tets(tri.tets), test::canonical_tets(cgal));
 }
 
@@ -80,7 +82,7 @@ TEST(Degenerate, PointsOnFourPlanes) {
 }
 
 TEST(Degenerate, TenPercentDuplicatesMapToFirstOccurrence) {
-  std::vector<double> xyz = generate_points(Distribution::kDuplicates, 20000, 5);
+  std::vector<double> xyz = generate_points(Distribution::kDuplicates, test::scaled(20000), 5);
   Triangulation tri = run(xyz);
   expect_verified(xyz, tri);
   const std::size_t n = xyz.size() / 3;
@@ -102,7 +104,7 @@ TEST(Degenerate, TenPercentDuplicatesMapToFirstOccurrence) {
 }
 
 TEST(Determinism, SameTetsForOneTwoFourThreads) {
-  std::vector<double> xyz = generate_points(Distribution::kGrid, 30000, 11);
+  std::vector<double> xyz = generate_points(Distribution::kGrid, test::scaled(30000), 11);
   auto one = test::canonical_tets(run(xyz, 1).tets);
   EXPECT_EQ(one, test::canonical_tets(run(xyz, 2).tets));
   EXPECT_EQ(one, test::canonical_tets(run(xyz, 4).tets));
@@ -111,11 +113,12 @@ TEST(Determinism, SameTetsForOneTwoFourThreads) {
 TEST(Determinism, TwentyRunsWithTwoThreads) {
   std::vector<double> xyz = generate_points(Distribution::kUniform, 20000, 13);
   auto first = run(xyz, 2).tets;
-  for (int i = 0; i < 20; ++i) EXPECT_EQ(run(xyz, 2).tets, first) << "run " << i;
+  const std::size_t runs = test::scaled(20);
+  for (std::size_t i = 0; i < runs; ++i) EXPECT_EQ(run(xyz, 2).tets, first) << "run " << i;
 }
 
 TEST(Repair, NonFlippableFacetsOccurAndAreRepaired) {
-  std::vector<double> xyz = generate_points(Distribution::kUniform, 100000, 17);
+  std::vector<double> xyz = generate_points(Distribution::kUniform, test::scaled(100000), 17);
   Triangulation tri = run(xyz);
   EXPECT_GT(tri.stats.nondelaunay_facets_after_flip, 0u);
   EXPECT_GT(tri.stats.stars_rebuilt, 0u);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 
 #include "predicates/predicates.hpp"
@@ -90,6 +91,26 @@ TEST(VerifyAccepts, LatticeWithCosphericalFacets) {
   EXPECT_GT(r.cospherical_facets, 0u);
   EXPECT_GT(r.hull_coplanar_edges, 0u);
   EXPECT_EQ(r.distinct_points, 216u);
+}
+
+// Found by fuzz/fuzz_triangulate: coordinates one ulp apart (1e9 and its neighbouring doubles)
+// leave no double strictly inside any tet, so the old probe (a rounded centroid) did not exist
+// and every such mesh failed with "no probe point".
+TEST(VerifyAccepts, LatticeOfAdjacentDoubles) {
+  Mesh mesh;
+  const double c[3] = {std::nextafter(1e9, 0.0), 1e9, std::nextafter(1e9, 2e9)};
+  for (double x : c) {
+    for (double y : c) {
+      for (double z : c) mesh.xyz.insert(mesh.xyz.end(), {x, y, z});
+    }
+  }
+  mesh.tets = cgal_delaunay(mesh.xyz.data(), mesh.n());
+  ASSERT_EQ(mesh.m(), 48u);
+  const VerifyReport r = verify(mesh);
+  EXPECT_TRUE(r.ok) << explain(r);
+  EXPECT_TRUE(r.probe_found);
+  EXPECT_EQ(r.tets_covering_probe, 1u);
+  EXPECT_EQ(r.hull_facets_not_facing_probe, 0u);
 }
 
 TEST(VerifyAccepts, SingleTetAndUnusedDuplicate) {
