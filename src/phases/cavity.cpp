@@ -9,7 +9,7 @@
 // is positive. Invariant: the mesh is the perturbed Delaunay triangulation of the inserted
 // vertices before and after each insertion.
 #include <algorithm>
-#include <unordered_map>
+#include <utility>
 
 #include "dt3/error.hpp"
 #include "phases/conflict.hpp"
@@ -76,6 +76,7 @@ struct Cavity {
   std::vector<TetId> tets;
   std::vector<FacetRef> boundary;  // facets of cavity tets whose neighbour is not in conflict
   std::vector<std::uint32_t> mark; // per tet: stamp of the insertion that visited it
+  std::vector<std::pair<std::uint64_t, FacetRef>> edges;  // (edge key, new facet) to pair up
   std::uint32_t stamp = 0;
 };
 
@@ -131,7 +132,9 @@ TetId fill_cavity(DelaunayState& s, VertexId v, Cavity& c) {
     if (real && orient_replaced(m, s.pts.data(), s.pred, t, f, s.point(v)) != Sign::kPositive)
       throw Error(ErrorCode::kInternal, "cavity insertion: a new tet would not be positive");
   }
-  std::unordered_map<std::uint64_t, FacetRef> by_edge;
+  // The new tets meet in pairs across the edges of the cavity's boundary: sort the facets
+  // by edge and link neighbours in the sorted order (a hash map costs more at this size).
+  c.edges.clear();
   for (std::size_t i = 0; i < nb; ++i) {
     TetId n = slots[i];
     m.set_tet(n, made[i].vert[0], made[i].vert[1], made[i].vert[2], made[i].vert[3]);
@@ -143,10 +146,14 @@ TetId fill_cavity(DelaunayState& s, VertexId v, Cavity& c) {
       bool first = true;
       for (int k = 0; k < 4; ++k)
         if (k != g && k != made[i].f) (first ? a : b) = made[i].vert[k], first = false;
-      std::uint64_t key = (std::uint64_t{std::min(a, b)} << 32) | std::max(a, b);
-      auto [it, fresh] = by_edge.emplace(key, make_ref(n, g));
-      if (!fresh) m.link(it->second, make_ref(n, g));
+      c.edges.push_back({(std::uint64_t{std::min(a, b)} << 32) | std::max(a, b), make_ref(n, g)});
     }
+  }
+  std::sort(c.edges.begin(), c.edges.end());
+  for (std::size_t k = 0; k < c.edges.size(); k += 2) {
+    if (k + 1 == c.edges.size() || c.edges[k].first != c.edges[k + 1].first)
+      throw Error(ErrorCode::kInternal, "cavity insertion: the cavity boundary is not closed");
+    m.link(c.edges[k].second, c.edges[k + 1].second);
   }
   for (std::size_t i = nb; i < c.tets.size(); ++i) {
     m.kill(c.tets[i]);
@@ -165,7 +172,10 @@ std::size_t insert_remaining(DelaunayState& s) {
   for (VertexId v : s.pending) {
     const double* q = s.point(v);
     bool boundary = false;
-    TetId t = locate(s, &hint, 1, q, &boundary);
+    // The point's own tet from the rounds is usually still there (cavities are small and
+    // local) and is much nearer than the last insertion, which may be across the mesh.
+    TetId start = s.loc[v] < s.mesh.size() && !s.mesh.is_dead(s.loc[v]) ? s.loc[v] : hint;
+    TetId t = locate(s, &start, 1, q, &boundary);
     grow_cavity(s, t, q, c);
     hint = fill_cavity(s, v, c);
     s.loc[v] = kInserted;
