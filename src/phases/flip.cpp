@@ -160,7 +160,7 @@ void flip_phase(DelaunayState& s, ActiveSet& active, RoundStats& stats) {
   bool retried_stuck = false;
   const std::uint8_t epoch = static_cast<std::uint8_t>(++s.flip_phases);
   grow_to(s.flip_epoch, s.mesh.size(), std::uint8_t{0});
-  if (active.tets.size() >= kLocalFlipMin && active.tets.size() % 4 == 0)
+  if (active.split_entries >= kLocalFlipMin)
     flip_locally(s, active, epoch, stats, w.dead);
   while (!active.tets.empty() || (!w.stuck.empty() && !retried_stuck)) {
     if (active.tets.empty()) {  // neighbours' flips may have made stuck facets flippable

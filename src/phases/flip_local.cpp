@@ -164,10 +164,9 @@ void LocalFlipper::relink_local(const Executed& ex) {
 // Chunk k of the active list starts at a split boundary; its first split's point opens
 // range k. Entry 4w+i is child i of split w, which holds that split's point in slot i.
 std::vector<std::size_t> chunk_starts(const ActiveSet& a, int threads) {
-  const std::size_t splits = a.tets.size() / 4;
+  const std::size_t splits = a.split_entries / 4;
   std::vector<std::size_t> b(threads + 1);
   for (int k = 0; k <= threads; ++k) b[k] = 4 * (splits * k / threads);
-  b[threads] = a.tets.size();
   return b;
 }
 
@@ -194,7 +193,9 @@ void flip_locally(DelaunayState& s, ActiveSet& active, std::uint8_t epoch, Round
   flippers.reserve(threads);
   for (int k = 0; k < threads; ++k) flippers.emplace_back(s, ranges[k], block[k], block[k + 1], epoch);
   parallel_tasks(s.rt, threads, [&](int k) { flippers[k].run(active, b[k], b[k + 1]); });
-  ActiveSet left;
+  ActiveSet left;  // the entries after the splits (hull insertions) go to the vote passes
+  left.tets.assign(active.tets.begin() + b[threads], active.tets.end());
+  left.masks.assign(active.masks.begin() + b[threads], active.masks.end());
   for (auto& fl : flippers) {
     left.tets.insert(left.tets.end(), fl.left.tets.begin(), fl.left.tets.end());
     left.masks.insert(left.masks.end(), fl.left.masks.begin(), fl.left.masks.end());

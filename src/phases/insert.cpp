@@ -20,6 +20,7 @@
 
 #include "parallel/memory.hpp"
 #include "phases/conflict.hpp"
+#include "phases/insert_hull.hpp"
 #include "phases/state.hpp"
 
 namespace dt3 {
@@ -89,36 +90,11 @@ std::uint64_t vote_key(const DelaunayState& s, VertexId v) {
   return (std::uint64_t{bits} << 32) | std::uint32_t(~v);
 }
 
-// Strictly inside a real tet; for a ghost, strictly beyond its hull facet F and strictly
-// inside the planes of the three hull facets next to F. The facets a point outside a convex
-// hull sees form a connected patch, so such a point sees F alone: the new tet (F, p) then lies
-// beyond F and inside every other hull plane, and no two tets made in one round can overlap.
-// (A point seen by several facets waits until the hull has grown, or for the cavity fallback.)
+// Strictly inside all four facet planes of a real tet.
 bool strictly_inside(const DelaunayState& s, TetId t, const double* q) {
-  const TetMesh& m = s.mesh;
-  int g = m.ghost_slot(t);
-  if (g >= 0) {
-    if (orient_replaced(m, s.pts.data(), s.pred, t, g, q) != Sign::kPositive) return false;
-    for (int i = 0; i < 4; ++i) {
-      if (i == g) continue;
-      TetId n = ref_tet(m.neighbor(t, i));
-      if (orient_replaced(m, s.pts.data(), s.pred, n, m.ghost_slot(n), q) != Sign::kNegative)
-        return false;
-    }
-    return true;
-  }
   for (int i = 0; i < 4; ++i)
-    if (orient_replaced(m, s.pts.data(), s.pred, t, i, q) != Sign::kPositive) return false;
+    if (orient_replaced(s.mesh, s.pts.data(), s.pred, t, i, q) != Sign::kPositive) return false;
   return true;
-}
-
-// May v take part in this round's vote? Points in real tets carry a flag set when they were
-// found on the boundary; points outside the hull are re-checked every round, since the hull
-// facets around them change without their own ghost changing.
-bool eligible(const DelaunayState& s, VertexId v) {
-  TetId t = s.loc[v];
-  if (!s.mesh.is_ghost(t)) return !s.nonstrict[v];
-  return strictly_inside(s, t, s.point(v));
 }
 
 struct Split {
@@ -177,63 +153,145 @@ TetId relocate_in_split(const DelaunayState& s, const Split& sp, const double* q
 
 }  // namespace
 
-std::size_t insertion_round(DelaunayState& s, ActiveSet& touched) {
+namespace {
+
+void reset_vote(DelaunayState& s, TetId t) {  // several points may reset one tet's vote
+  std::atomic_ref<std::uint64_t>(s.vote[t]).store(0, std::memory_order_relaxed);
+}
+
+// Votes: a point inside the hull on its tet, a point outside on every ghost of its patch and
+// its ring. Returns the winners, in id order: split (inside) and hull (outside) ones apart.
+void vote(DelaunayState& s, std::vector<VertexId>& split_w, std::vector<VertexId>& hull_w) {
   const std::size_t np = s.pending.size();
-  parallel_for(s.rt, np, [&](std::size_t i) {  // several points of one tet reset its vote
-    std::atomic_ref<std::uint64_t>(s.vote[s.loc[s.pending[i]]]).store(0, std::memory_order_relaxed);
+  auto each_ghost = [](const HullPatch& hp, auto&& f) {
+    for (int j = 0; j < hp.size; ++j) f(hp.ghost[j]);
+    for (int j = 0; j < hp.rings; ++j) f(hp.ring[j]);
+  };
+  parallel_for(s.rt, np, [&](std::size_t i) {
+    VertexId v = s.pending[i];
+    HullPatch hp;
+    reset_vote(s, s.loc[v]);
+    if (s.mesh.is_ghost(s.loc[v]) && hull_patch(s, s.loc[v], s.point(v), hp))
+      each_ghost(hp, [&](TetId g) { reset_vote(s, g); });
   });
   parallel_for(s.rt, np, [&](std::size_t i) {
     VertexId v = s.pending[i];
-    if (eligible(s, v)) atomic_max(s.vote[s.loc[v]], vote_key(s, v));
+    HullPatch hp;
+    if (!s.mesh.is_ghost(s.loc[v])) {
+      if (!s.nonstrict[v]) atomic_max(s.vote[s.loc[v]], vote_key(s, v));
+    } else if (hull_patch(s, s.loc[v], s.point(v), hp)) {
+      const std::uint64_t key = vote_key(s, v);
+      each_ghost(hp, [&](TetId g) { atomic_max(s.vote[g], key); });
+    }
   });
   // A winner on its tet's boundary gives up its turn and is marked, so the tet can pick
-  // another point next round. (Ghost winners were checked before the vote.)
-  std::vector<VertexId> winners;
-  compact(
-      s.rt, np,
-      [&](std::size_t i) {
-        VertexId v = s.pending[i];
-        if (std::uint32_t(s.vote[s.loc[v]]) != std::uint32_t(~v)) return false;
-        if (s.mesh.is_ghost(s.loc[v]) || strictly_inside(s, s.loc[v], s.point(v))) return true;
-        s.nonstrict[v] = 1;
-        return false;
-      },
-      [&](std::size_t i) { return s.pending[i]; }, winners, s.scan);
-  const std::size_t k = winners.size();
-  if (k == 0) return 0;
+  // another point next round; a point outside wins only with its whole patch and ring.
+  std::vector<std::uint8_t> won(np);
+  parallel_for(s.rt, np, [&](std::size_t i) {
+    VertexId v = s.pending[i];
+    TetId t = s.loc[v];
+    won[i] = 0;
+    if (std::uint32_t(s.vote[t]) != std::uint32_t(~v)) return;
+    if (s.mesh.is_ghost(t)) {
+      HullPatch hp;
+      if (!hull_patch(s, t, s.point(v), hp)) return;
+      bool all = true;
+      each_ghost(hp, [&](TetId g) { all &= std::uint32_t(s.vote[g]) == std::uint32_t(~v); });
+      won[i] = all ? 2 : 0;
+    } else if (strictly_inside(s, t, s.point(v))) {
+      won[i] = 1;
+    } else {
+      s.nonstrict[v] = 1;
+    }
+  });
+  compact(s.rt, np, [&](std::size_t i) { return won[i] == 1; },
+          [&](std::size_t i) { return s.pending[i]; }, split_w, s.scan);
+  compact(s.rt, np, [&](std::size_t i) { return won[i] == 2; },
+          [&](std::size_t i) { return s.pending[i]; }, hull_w, s.scan);
+}
+
+// Points of consumed tets move to the made tets that hold them.
+void relocate_round(DelaunayState& s, const std::vector<Split>& splits,
+                    const std::vector<HullPatch>& patches, const std::vector<TetId>& slots,
+                    const std::vector<std::uint32_t>& edge_at, std::size_t hull_base) {
+  parallel_for(s.rt, s.pending.size(), [&](std::size_t i) {
+    VertexId v = s.pending[i];
+    TetId t = s.loc[v];
+    if (t == kInserted || s.owner[t] == -1) return;
+    if (s.owner[t] >= 0) {
+      s.loc[v] = relocate_in_split(s, splits[s.owner[t]], s.point(v));
+      s.nonstrict[v] = 0;
+      return;
+    }
+    const std::size_t j = static_cast<std::size_t>(-2 - s.owner[t]);
+    TetId cands[kMaxPatch + kMaxHorizon];
+    int n = 0;
+    for (int g = 0; g < patches[j].size; ++g) cands[n++] = patches[j].ghost[g];
+    for (int e = 0; e < patches[j].edges; ++e) cands[n++] = slots[hull_base + edge_at[j] + e];
+    bool boundary = false;
+    s.loc[v] = locate(s, cands, n, s.point(v), &boundary);
+    s.nonstrict[v] = boundary;
+  });
+}
+
+}  // namespace
+
+std::size_t insertion_round(DelaunayState& s, ActiveSet& touched) {
+  std::vector<VertexId> winners, hull_w;
+  vote(s, winners, hull_w);
+  const std::size_t k = winners.size(), kh = hull_w.size();
+  if (k + kh == 0) return 0;
+  std::vector<HullPatch> patches(kh);
+  parallel_for(s.rt, kh, [&](std::size_t j) {
+    hull_patch(s, s.loc[hull_w[j]], s.point(hull_w[j]), patches[j]);
+  });
+  std::vector<std::uint32_t> edge_at;
+  const std::size_t edges = exclusive_scan(
+      s.rt, kh, [&](std::size_t j) { return static_cast<std::uint32_t>(patches[j].edges); }, edge_at);
   std::vector<TetId> slots;
-  s.allocate(3 * k, slots);
+  s.allocate(3 * k + edges, slots);
   std::vector<Split> splits(k);
   parallel_for(s.rt, k, [&](std::size_t w) {
     TetId t = s.loc[winners[w]];
     splits[w] = {{t, slots[3 * w], slots[3 * w + 1], slots[3 * w + 2]}};
     s.owner[t] = static_cast<std::int32_t>(w);
   });
+  parallel_for(s.rt, kh, [&](std::size_t j) {  // below -1: the patch of hull winner j
+    for (int g = 0; g < patches[j].size; ++g) s.owner[patches[j].ghost[g]] = -2 - static_cast<std::int32_t>(j);
+  });
   parallel_for(s.rt, k, [&](std::size_t w) { split_kernel(s.mesh, splits[w], winners[w]); });
+  parallel_for(s.rt, kh, [&](std::size_t j) {
+    insert_hull_point(s, hull_w[j], patches[j], &slots[3 * k + edge_at[j]]);
+  });
   parallel_for(s.rt, k, [&](std::size_t w) { relink_kernel(s.mesh, s.owner, splits, splits[w]); });
   parallel_for(s.rt, k, [&](std::size_t w) { s.loc[winners[w]] = kInserted; });
-  parallel_for(s.rt, np, [&](std::size_t i) {
-    VertexId v = s.pending[i];
-    TetId t = s.loc[v];
-    if (t == kInserted || s.owner[t] < 0) return;
-    s.loc[v] = relocate_in_split(s, splits[s.owner[t]], s.point(v));
-    s.nonstrict[v] = 0;
-  });
+  parallel_for(s.rt, kh, [&](std::size_t j) { s.loc[hull_w[j]] = kInserted; });
+  relocate_round(s, splits, patches, slots, edge_at, 3 * k);
   parallel_for(s.rt, k, [&](std::size_t w) { s.owner[splits[w].child[0]] = -1; });
+  parallel_for(s.rt, kh, [&](std::size_t j) {
+    for (int g = 0; g < patches[j].size; ++g) s.owner[patches[j].ghost[g]] = -1;
+  });
   std::vector<VertexId> rest;
   compact(
-      s.rt, np, [&](std::size_t i) { return s.loc[s.pending[i]] != kInserted; },
+      s.rt, s.pending.size(), [&](std::size_t i) { return s.loc[s.pending[i]] != kInserted; },
       [&](std::size_t i) { return s.pending[i]; }, rest, s.scan);
   s.pending.swap(rest);
   // The inner facets of a split are locally Delaunay (p lies inside t's circumsphere, so
   // child i's sphere leaves out v_i on its side), so each child tests only its outer facet i.
+  // The fan of a hull insertion is not Delaunay in general: its tets test every facet.
+  touched.split_entries = 4 * k;
   touched.tets.resize(4 * k);
   touched.masks.resize(4 * k);
   parallel_for(s.rt, k, [&](std::size_t w) {
     for (int i = 0; i < 4; ++i)
       touched.tets[4 * w + i] = splits[w].child[i], touched.masks[4 * w + i] = std::uint8_t(1u << i);
   });
-  return k;
+  for (std::size_t j = 0; j < kh; ++j) {
+    for (int g = 0; g < patches[j].size; ++g) touched.tets.push_back(patches[j].ghost[g]);
+    for (int e = 0; e < patches[j].edges; ++e) touched.tets.push_back(slots[3 * k + edge_at[j] + e]);
+  }
+  touched.masks.resize(touched.tets.size(), 15);
+  return k + kh;
 }
 
 }  // namespace dt3

@@ -21,6 +21,7 @@ inline constexpr double kOrigin[3] = {0, 0, 0};
 struct ActiveSet {
   std::vector<TetId> tets;
   std::vector<std::uint8_t> masks;
+  std::size_t split_entries = 0;  // leading entries: 4 per 1-4 split, in point id order
 };
 
 struct FlipWork;  // flip.cpp's working lists, kept across rounds
