@@ -14,6 +14,7 @@
 #include "dt3/triangulate.hpp"
 #include "mesh/tet_order.hpp"
 #include "parallel/memory.hpp"
+#include "phases/batches.hpp"
 #include "phases/conflict.hpp"
 #include "phases/memory_budget.hpp"
 #include "phases/repair.hpp"
@@ -103,7 +104,13 @@ void rounds(DelaunayState& s, const Options& opt, Stats& st) {
     auto ti = Clock::now();
     std::size_t k = insertion_round(s, touched);
     st.seconds_insert += since(ti);
-    if (k == 0) break;
+    if (k == 0) {  // the next batch may hold points that can be inserted
+      ti = Clock::now();
+      bool more = activate_next_level(s);
+      st.seconds_insert += since(ti);
+      if (more) continue;
+      break;
+    }
     check(s, opt, "insertion");
     RoundStats rs;
     rs.inserted = k;
@@ -111,6 +118,13 @@ void rounds(DelaunayState& s, const Options& opt, Stats& st) {
     flip_phase(s, touched, rs);
     st.seconds_flip += since(tf);
     check(s, opt, "flipping");
+    // The next batch joins once this one is nearly in (few pending points per tet); after
+    // the flips, so that its points are located in a mesh that is (nearly) Delaunay.
+    if (8 * s.pending.size() < s.mesh.size()) {
+      auto ta = Clock::now();
+      activate_next_level(s);
+      st.seconds_insert += since(ta);
+    }
     st.flips23 += rs.flips23;
     st.flips32 += rs.flips32;
     ++st.rounds;
@@ -157,6 +171,7 @@ Triangulation triangulate(const double* xyz, std::size_t n, const Options& opt) 
 
   auto t = Clock::now();
   setup_phase(s, xyz, n, tri);
+  assign_levels(s);
   s.vote.assign(s.mesh.size(), 0);
   s.owner.assign(s.mesh.size(), -1);
   st.duplicates = tri.duplicates;

@@ -40,7 +40,9 @@ struct DelaunayState {
 
   std::vector<TetId> loc;             // per vertex: the tet holding it, or kInserted
   std::vector<std::uint8_t> nonstrict;  // per vertex: lies on the boundary of loc (no 1-4)
-  std::vector<VertexId> pending;      // vertices not yet inserted, by id
+  std::vector<VertexId> pending;      // vertices of the active levels not yet inserted, by id
+  std::vector<std::uint8_t> level;    // per vertex: its batch (batches.hpp); highest first
+  int active_level = 0;
   std::vector<TetId> suspects;        // tets left with an unflippable non-Delaunay facet
 
   // Scratch sized to the mesh, reused across rounds.

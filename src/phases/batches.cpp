@@ -1,0 +1,100 @@
+// batches.cpp - see batches.hpp.
+//
+// Why: the paper locates every point from the start and, after every round, moves every
+// uninserted point to its new tet, although the early rounds insert only a few of them. With
+// levels, a point is located once when its batch starts (close to an inserted neighbour in
+// curve order, so the walk is short) and moved only during its own batch's rounds. Each tet
+// still inserts the point of its own batch nearest its circumcenter; the result does not
+// depend on the order (the perturbed Delaunay triangulation is unique).
+//
+// Invariants: pending holds exactly the uninserted vertices of the active levels, sorted by
+// id, each with a valid loc (the flip phase's ranges rely on the sorted order).
+#include "phases/batches.hpp"
+
+#include <algorithm>
+#include <atomic>
+
+namespace dt3 {
+
+namespace {
+
+constexpr TetId kNoVertexTet = 0xFFFFFFFFu;
+constexpr std::size_t kFirstBatch = 512;  // the top level holds about this many points or more
+
+std::uint64_t mix(std::uint64_t x) {  // splitmix64's finalizer: a fixed, portable hash
+  x += 0x9E3779B97F4A7C15ull;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+  return x ^ (x >> 31);
+}
+
+void atomic_max_tet(TetId& word, TetId value) {  // kNoVertexTet counts as below every tet
+  std::atomic_ref<TetId> a(word);
+  TetId cur = a.load(std::memory_order_relaxed);
+  while ((cur == kNoVertexTet || cur < value) &&
+         !a.compare_exchange_weak(cur, value, std::memory_order_relaxed)) {
+  }
+}
+
+// A tet of each inserted vertex: the largest id among its real tets (deterministic).
+std::vector<TetId> tet_of_each_vertex(const DelaunayState& s) {
+  std::vector<TetId> vtet(s.vertices(), kNoVertexTet);
+  parallel_for(s.rt, s.mesh.size(), [&](std::size_t i) {
+    const TetId t = static_cast<TetId>(i);
+    if (s.mesh.is_dead(t) || s.mesh.is_ghost(t)) return;
+    for (int k = 0; k < 4; ++k) atomic_max_tet(vtet[s.mesh.vertex(t, k)], t);
+  });
+  return vtet;
+}
+
+}  // namespace
+
+void assign_levels(DelaunayState& s) {
+  const std::size_t nv = s.vertices();
+  int top = 0;
+  while (top < 10 && (nv >> (3 * (top + 1))) >= kFirstBatch) ++top;
+  s.level.resize(nv);
+  parallel_for(s.rt, nv, [&](std::size_t v) {
+    int z = __builtin_ctzll(mix(v) | (1ull << 63)) / 3;
+    s.level[v] = static_cast<std::uint8_t>(std::min(z, top));
+  });
+  s.active_level = top;
+  std::vector<VertexId> kept;
+  for (VertexId v : s.pending)
+    if (s.level[v] == top) kept.push_back(v);
+  s.pending.swap(kept);
+}
+
+bool activate_next_level(DelaunayState& s) {
+  if (s.active_level == 0) return false;
+  const int lv = --s.active_level;
+  const std::size_t nv = s.vertices();
+  std::vector<TetId> vtet = tet_of_each_vertex(s);
+  // Each new vertex starts at the inserted vertex before it in curve order (the first
+  // inserted one for those before every inserted vertex).
+  std::vector<VertexId> fresh;
+  std::vector<TetId> start;
+  TetId last = kNoVertexTet, first_known = kNoVertexTet;
+  for (VertexId v = 0; v < nv; ++v) {
+    if (s.loc[v] == kInserted && vtet[v] != kNoVertexTet) {
+      last = vtet[v];
+      if (first_known == kNoVertexTet) first_known = last;
+    }
+    if (s.level[v] != lv || s.loc[v] == kInserted) continue;  // (the first tet's corners)
+    fresh.push_back(v);
+    start.push_back(last);
+  }
+  parallel_for(s.rt, fresh.size(), [&](std::size_t i) {
+    VertexId v = fresh[i];
+    TetId t = start[i] != kNoVertexTet ? start[i] : first_known;
+    bool boundary = false;
+    s.loc[v] = locate(s, &t, 1, s.point(v), &boundary);
+    s.nonstrict[v] = boundary;
+  });
+  std::vector<VertexId> merged(s.pending.size() + fresh.size());
+  std::merge(s.pending.begin(), s.pending.end(), fresh.begin(), fresh.end(), merged.begin());
+  s.pending.swap(merged);
+  return true;
+}
+
+}  // namespace dt3
