@@ -11,6 +11,8 @@
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
+#include <exception>
+#include <mutex>
 #include <vector>
 
 namespace dt3 {
@@ -20,14 +22,39 @@ struct Runtime {
   int threads = 1;
 };
 
+// An exception may not leave an OpenMP region (the runtime would terminate the process), so
+// the drivers catch one inside (the first is kept), finish the loop, and rethrow it after:
+// an allocation failure on a worker thread becomes the same clear error as on the caller's.
+class FirstException {
+ public:
+  template <class F>
+  void run(F&& f) noexcept {
+    try {
+      f();
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (!first_) first_ = std::current_exception();
+    }
+  }
+  void rethrow() const {
+    if (first_) std::rethrow_exception(first_);
+  }
+
+ private:
+  std::mutex mutex_;
+  std::exception_ptr first_;
+};
+
 template <class F>
 void parallel_for(const Runtime& rt, std::size_t n, F&& f) {
   if (n < 2048 || rt.threads <= 1) {
     for (std::size_t i = 0; i < n; ++i) f(i);
     return;
   }
+  FirstException failure;
 #pragma omp parallel for schedule(static) num_threads(rt.threads)
-  for (std::size_t i = 0; i < n; ++i) f(i);
+  for (std::size_t i = 0; i < n; ++i) failure.run([&] { f(i); });
+  failure.rethrow();
 }
 
 // Runs task(k) for k < tasks, each on its own thread (for work split into one part per
@@ -38,8 +65,10 @@ void parallel_tasks(const Runtime& rt, int tasks, F&& task) {
     for (int k = 0; k < tasks; ++k) task(k);
     return;
   }
+  FirstException failure;
 #pragma omp parallel for schedule(static, 1) num_threads(tasks)
-  for (int k = 0; k < tasks; ++k) task(k);
+  for (int k = 0; k < tasks; ++k) failure.run([&] { task(k); });
+  failure.rethrow();
 }
 
 // Exclusive prefix sum of count(i) for i < n into offsets[0..n]; returns the total.

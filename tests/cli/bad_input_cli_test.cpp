@@ -445,6 +445,21 @@ TEST(CliMemory, MalformedLimitIsUsageError) {
                    "DT3_MEMORY_LIMIT=12Q");
 }
 
+// AddressSanitizer reserves terabytes of address space for its shadow at start-up, so under
+// `ulimit -v` a sanitized dt3 aborts before main(): the address-space tests cannot apply to
+// the scripts/asan.sh build (the test and the CLI are built with the same flags).
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kAddressSanitizer = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kAddressSanitizer = true;
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+
 std::string write_uniform_npy(const ScratchDir& dir, std::size_t n) {
   std::vector<double> xyz = generate_points(Distribution::kUniform, n, 11);
   write_points(dir.file("u.npy"), xyz.data(), n);
@@ -452,6 +467,7 @@ std::string write_uniform_npy(const ScratchDir& dir, std::size_t n) {
 }
 
 TEST(CliMemory, AddressSpaceLimitIsCheckedUpFront) {
+  if (kAddressSanitizer) GTEST_SKIP() << "ulimit -v cannot apply under AddressSanitizer";
   ScratchDir dir;
   std::string pts = write_uniform_npy(dir, 200000);
   // 100 MB of address space: dt3 starts (about 15 MB) but 200K points need about 0.3 GiB.
@@ -461,6 +477,7 @@ TEST(CliMemory, AddressSpaceLimitIsCheckedUpFront) {
 }
 
 TEST(CliMemory, AllocationFailurePastTheCheckIsResourcesErrorNotACrash) {
+  if (kAddressSanitizer) GTEST_SKIP() << "ulimit -v cannot apply under AddressSanitizer";
   ScratchDir dir;
   std::string pts = write_uniform_npy(dir, 100000);
   // DT3_MEMORY_LIMIT lifts the up-front check, so an allocation really fails (one thread:

@@ -1,0 +1,2 @@
+# tests of src/parallel (paths relative to tests/); append your own lines only
+dt3_add_test(test_runtime SOURCES parallel/test_runtime.cpp)
