@@ -5,6 +5,8 @@
 // each tet is split at most once, by the pending point of highest score (nearest the
 // circumcenter), ties to the lowest vertex id; a point on its tet's boundary is never picked
 // (its 1-4 split would make a flat tet) and waits for a later round or the cavity fallback.
+// A point outside the hull is inserted by taking over its patch of hull facets
+// (insert_hull.hpp) in the same round; its vote covers the patch and the ring around it.
 //
 // The 1-4 split of t = (v0,v1,v2,v3) at p: child i is t with v_i replaced by p, so it keeps
 // t's facet i and its outer neighbour; child 0 reuses t's slot.
