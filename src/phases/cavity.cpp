@@ -33,9 +33,13 @@ bool holds(const DelaunayState& s, TetId t, const double* q, bool* boundary) {
 
 constexpr TetId kNotFound = 0xFFFFFFFFu;
 
-// Visibility walk; may fail on a mesh that is not yet Delaunay, hence the step limit.
+// Visibility walk, stochastic: it leaves by a facet q is beyond, chosen by a hash of the step
+// among all such facets, because a walk that always prefers the same facets can cycle forever
+// on a mesh that is not yet Delaunay (seen at 20M points). Deterministic all the same; the
+// step limit and the scan in locate() stay as the last resort.
 TetId walk(const DelaunayState& s, TetId t, const double* q, bool* boundary) {
   const TetMesh& m = s.mesh;
+  std::uint64_t h = 0x9E3779B97F4A7C15ull ^ t;
   for (std::uint32_t step = 0; step < (1u << 16); ++step) {
     if (holds(s, t, q, boundary)) return t;
     int g = m.ghost_slot(t);
@@ -43,13 +47,12 @@ TetId walk(const DelaunayState& s, TetId t, const double* q, bool* boundary) {
       t = ref_tet(m.neighbor(t, g));
       continue;
     }
-    for (int k = 0; k < 4; ++k) {
-      int i = (k + static_cast<int>(step)) & 3;
-      if (orient_replaced(m, s.pts.data(), s.pred, t, i, q) == Sign::kNegative) {
-        t = ref_tet(m.neighbor(t, i));
-        break;
-      }
-    }
+    int exits[4], n = 0;
+    for (int i = 0; i < 4; ++i)
+      if (orient_replaced(m, s.pts.data(), s.pred, t, i, q) == Sign::kNegative) exits[n++] = i;
+    if (n == 0) return kNotFound;  // (holds() said no, so this cannot happen)
+    h ^= h << 13, h ^= h >> 7, h ^= h << 17;  // xorshift64
+    t = ref_tet(m.neighbor(t, exits[h % static_cast<std::uint64_t>(n)]));
   }
   return kNotFound;
 }

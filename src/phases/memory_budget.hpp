@@ -14,11 +14,11 @@
 namespace dt3 {
 
 // Peak resident bytes of a triangulation, measured with `dt3 triangulate --stats -`
-// (peak_rss_bytes, uniform points, 2 threads): 200K points 1038 B/point, 1M 780 B/point,
-// 2M 834 B/point (vector doubling makes it jump). The constant is about 1.5x the worst of
-// those, so the check refuses only what would really not fit. It is the one place to change
-// when the footprint shrinks.
-inline constexpr std::size_t kPeakBytesPerPoint = 1280;
+// (peak_rss_bytes, uniform points, 2 threads), since the big arrays are reserved once from
+// the point count: 200K points 760 B/point, 1M 770 B/point, 1.4M 760 B/point. The constant
+// is about 1.3x those, so the check refuses only what would really not fit (20M points must
+// fit in 24 GiB). It is the one place to change when the footprint shrinks.
+inline constexpr std::size_t kPeakBytesPerPoint = 1000;
 inline constexpr std::size_t kPeakBytesFixed = std::size_t{64} << 20;  // runtime, thread pools
 // Under an address-space limit (ulimit -v) each thread beyond the first also reserves a malloc
 // arena (64 MiB) and a stack (8 MiB) that count against it without being resident: 200K
