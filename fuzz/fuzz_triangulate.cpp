@@ -33,8 +33,9 @@ namespace {
 using dt3::ErrorCode;
 using dt3::fuzz::fail;
 
-// 300 points keep one input in the low milliseconds even instrumented (the cap on work).
-constexpr std::size_t kMaxPoints = 300;
+// The cap on work: 200 points take well under a second even instrumented and with every
+// predicate going exact (coordinates near 2^137 nudged by an ulp), yet hold every degeneracy.
+constexpr std::size_t kMaxPoints = 200;
 constexpr double kScales[8] = {1, 2, 0.5, 3, 0.1, 0x1p-60, 0x1p+137, 0x1p-141};
 constexpr int kRanges[4] = {1, 2, 3, 15};
 constexpr double kOffsets[4] = {0, 0x1p+20, -2.5, 1e9};

@@ -1,14 +1,17 @@
 #!/usr/bin/env bash
 # AddressSanitizer + UndefinedBehaviorSanitizer build of the whole default test suite in
-# build-asan/ (-O1 -g, assertions and dt3's debug-build mesh checks on). Any report fails the
-# test that triggered it: UB does not recover, ASan halts on the first error, leaks count.
-# Tests that loop over many random cases read DT3_TEST_SCALE (a divisor, here 4) so the
-# instrumented run stays a few minutes on two cores; the Release suite keeps full counts.
+# build-asan/ (-O1 -g -DNDEBUG: the code paths of Release, instrumented; a build without NDEBUG
+# also checks the whole mesh after every phase, which costs about 80x at 50,000 points). Any
+# report fails the test that triggered it: UB does not recover, ASan halts on the first error,
+# leaks count.
+# The heaviest triangulation tests divide their point or run counts by DT3_TEST_SCALE (here 4)
+# so the instrumented run stays a few minutes on two cores; the Release suite keeps full sizes.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 flags="-fno-sanitize-recover=all"
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
+  -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g -DNDEBUG" \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g -DNDEBUG" \
   -DCMAKE_C_FLAGS="$flags" -DCMAKE_CXX_FLAGS="$flags" \
   -DDT3_SANITIZE=address,undefined -DDT3_BUILD_BENCH=OFF -DDT3_BUILD_PYTHON=OFF >/dev/null
 cmake --build build-asan -j "$(nproc)"

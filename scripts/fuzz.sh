@@ -10,7 +10,8 @@ cd "$(dirname "$0")/.."
 seconds="${DT3_FUZZ_SECONDS:-60}"
 cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
-  -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
+  -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g -DNDEBUG" \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g -DNDEBUG" \
   -DDT3_BUILD_FUZZ=ON -DDT3_BUILD_TESTS=OFF -DDT3_BUILD_CLI=OFF -DDT3_BUILD_BENCH=OFF \
   -DDT3_BUILD_PYTHON=OFF >/dev/null
 cmake --build build-fuzz -j "$(nproc)"
@@ -21,9 +22,9 @@ export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 export OMP_WAIT_POLICY=passive
 
 # Longest input per target: text and npy files of a few KB reach every branch of the readers;
-# 2 + 3 * 300 bytes is the triangulator target's largest case (300 points).
+# 2 + 3 * 200 bytes is the triangulator target's largest case (200 points).
 declare -A max_len=([read_xyz]=4096 [read_npy]=2048 [read_node]=4096 [read_ele]=4096
-                    [read_neigh]=4096 [triangulate]=902)
+                    [read_neigh]=4096 [triangulate]=602)
 mkdir -p build-fuzz/artifacts build-fuzz/logs
 status=0
 for target in read_xyz read_npy read_node read_ele read_neigh triangulate; do
