@@ -30,6 +30,7 @@ struct Options {
 struct RoundStats {
   std::size_t inserted = 0;   // points inserted in the round
   std::size_t flips23 = 0, flips32 = 0;
+  std::size_t flips44 = 0;    // degenerate 4-4 flips (four coplanar points, edge of degree 4)
   std::size_t flip_passes = 0;
 };
 
@@ -45,7 +46,7 @@ struct Stats {
   double seconds_total = 0;    // the whole library call
   std::size_t rounds = 0;
   std::vector<RoundStats> per_round;
-  std::size_t flips23 = 0, flips32 = 0;
+  std::size_t flips23 = 0, flips32 = 0, flips44 = 0;
   std::size_t nondelaunay_facets_after_flip = 0;  // locally non-Delaunay facets left to repair
   std::size_t nondelaunay_points_after_flip = 0;  // distinct vertices of those facets
   std::size_t stars_rebuilt = 0;

@@ -1,4 +1,5 @@
-// flip.cpp - the flipping phase: passes of parallel 2-3 and 3-2 flips until none applies.
+// flip.cpp - the flipping phase: passes of parallel 2-3, 3-2 (and the rare 4-4) flips until
+// none applies.
 //
 // Invariants: the mesh stays valid and every real tet positive. Per-thread local flipping
 // (flip_local.cpp) runs first; these passes finish what it left: flips that span two
@@ -34,7 +35,7 @@ constexpr std::size_t kLocalFlipMin = 4096;
 struct FlipWork {
   std::vector<FlipPlan> plans;
   std::vector<std::uint8_t> outcome;
-  std::vector<std::uint32_t> winners, fresh_index, scan;
+  std::vector<std::uint32_t> winners, fresh_index, made_index, scan;
   std::vector<TetId> fresh, stuck, dead;
   ActiveSet next;
   std::vector<Executed> done;
@@ -52,14 +53,14 @@ void decide(DelaunayState& s, const ActiveSet& active, FlipWork& w) {
     w.plans[i] = plan_for(s, active.tets[i], active.masks[i]);
   });
   parallel_for(s.rt, na, [&](std::size_t i) {
-    TetId tt[3];
-    if (w.plans[i].kind != k23 && w.plans[i].kind != k32) return;
+    TetId tt[4];
+    if (!flips(w.plans[i].kind)) return;
     for (int j = 0, k = touched_tets(w.plans[i], tt); j < k; ++j)
       std::atomic_ref<std::uint32_t>(s.flip_vote[tt[j]]).store(0xFFFFFFFFu, std::memory_order_relaxed);
   });
   parallel_for(s.rt, na, [&](std::size_t i) {
-    TetId tt[3];
-    if (w.plans[i].kind != k23 && w.plans[i].kind != k32) return;
+    TetId tt[4];
+    if (!flips(w.plans[i].kind)) return;
     for (int j = 0, k = touched_tets(w.plans[i], tt); j < k; ++j)
       atomic_min(s.flip_vote[tt[j]], static_cast<std::uint32_t>(i));
   });
@@ -68,7 +69,7 @@ void decide(DelaunayState& s, const ActiveSet& active, FlipWork& w) {
     const FlipPlan& p = w.plans[i];
     if (p.kind == kStuck) return void(w.outcome[i] = kStuckOut);
     if (p.kind == kNone) return void(w.outcome[i] = kDrop);
-    TetId tt[3];
+    TetId tt[4];
     bool won = true;
     for (int j = 0, k = touched_tets(p, tt); j < k; ++j) won &= s.flip_vote[tt[j]] == i;
     w.outcome[i] = won ? kWin : kLose;
@@ -93,7 +94,7 @@ void execute(DelaunayState& s, const ActiveSet& active, std::uint8_t epoch, Flip
   grow_to(s.flip_epoch, s.mesh.size(), std::uint8_t{0});
   w.done.resize(nw);
   parallel_for(s.rt, nw, [&](std::size_t j) {
-    TetId tt[3];
+    TetId tt[4];
     const FlipPlan& p = w.plans[w.winners[j]];
     for (int k = 0, c = touched_tets(p, tt); k < c; ++k) s.owner[tt[k]] = static_cast<std::int32_t>(j);
   });
@@ -101,16 +102,20 @@ void execute(DelaunayState& s, const ActiveSet& active, std::uint8_t epoch, Flip
     const FlipPlan& p = w.plans[w.winners[j]];
     if (p.kind == k23)
       exec_23(s, p, w.fresh[w.fresh_index[j]], w.done[j]);
-    else
+    else if (p.kind == k32)
       exec_32(s, p, w.done[j]);
+    else
+      exec_44(s, p, w.done[j]);
     for (int k = 0; k < w.done[j].count; ++k) s.flip_epoch[w.done[j].made[k]] = epoch;
   });
   parallel_for(s.rt, nw, [&](std::size_t j) { relink(s, w.done, w.done[j]); });
   w.next.tets.clear(), w.next.masks.clear();
-  const std::size_t n_made = 3 * n23 + 2 * (nw - n23);
+  const std::size_t n_made = exclusive_scan(
+      s.rt, nw, [&](std::size_t j) { return static_cast<std::uint32_t>(w.done[j].count); },
+      w.made_index);
   w.next.tets.resize(n_made), w.next.masks.resize(n_made);
-  parallel_for(s.rt, nw, [&](std::size_t j) {  // made tets: 3 per 2-3 before j, 2 per 3-2
-    std::size_t o = 3 * w.fresh_index[j] + 2 * (j - w.fresh_index[j]);
+  parallel_for(s.rt, nw, [&](std::size_t j) {
+    std::size_t o = w.made_index[j];
     for (int k = 0; k < w.done[j].count; ++k)
       w.next.tets[o + k] = w.done[j].made[k], w.next.masks[o + k] = w.done[j].mask[k];
   });
@@ -122,7 +127,7 @@ void execute(DelaunayState& s, const ActiveSet& active, std::uint8_t epoch, Flip
           [&](std::size_t i) { return static_cast<std::uint32_t>(i); }, losers, w.scan);
   for (std::uint32_t i : losers) w.next.tets.push_back(active.tets[i]), w.next.masks.push_back(active.masks[i]);
   parallel_for(s.rt, nw, [&](std::size_t j) {
-    TetId tt[3];
+    TetId tt[4];
     const FlipPlan& p = w.plans[w.winners[j]];
     for (int k = 0, c = touched_tets(p, tt); k < c; ++k) s.owner[tt[k]] = -1;
     if (p.kind == k32) {  // the dead slot forwards to P, so points in it can walk from there
@@ -130,10 +135,14 @@ void execute(DelaunayState& s, const ActiveSet& active, std::uint8_t epoch, Flip
       s.mesh.tet(p.w)[1] = p.t;
     }
   });
-  for (std::size_t j = 0; j < nw; ++j)
+  std::size_t n44 = 0;
+  for (std::size_t j = 0; j < nw; ++j) {
     if (w.plans[w.winners[j]].kind == k32) w.dead.push_back(w.plans[w.winners[j]].w);
+    n44 += w.plans[w.winners[j]].kind == k44;
+  }
   stats.flips23 += n23;
-  stats.flips32 += nw - n23;
+  stats.flips32 += nw - n23 - n44;
+  stats.flips44 += n44;
 }
 
 // Pending points whose tet a flip rewrote (stamped with this phase's epoch, or dead) walk from

@@ -14,6 +14,21 @@
 // P = t with q replaced by e (keeps p), Q = t with p replaced by e (keeps q); triangle r,d,e
 // becomes their common facet.
 //
+// 4-4 on facet (x,y,z) between t = (x,y,z,d) and u = (x,y,z,e) when x, y, d, e are exactly
+// coplanar and segment d-e crosses edge x-y, which has exactly four tets: t, u, w1 = (x,y,d,g)
+// across t's facet opposite z, w2 = (x,y,e,g) across u's. The 2-3 would make the flat tet
+// (x,y,d,e); instead the four tets around edge x-y become four around edge d-e, written into
+// the same slots: A = t with x -> e, B = t with y -> e, C = w1 with x -> e, D = w1 with y -> e.
+//
+//              z                                  z
+//            / | .                              / | .
+//       x --d--+--e-- y     ------>        x   d--+--e   y     quad x,d,y,e in one plane,
+//            . | /                              . | /           z above, g below it
+//              g                                  g
+//
+// (Exactly coplanar quadruples are common on integer grids; without this flip the facet stays
+// stuck until the repair, and the stuck regions grow as later rounds insert into them.)
+//
 // A flip is taken only when every real tet it makes has exact positive volume. The inner
 // facets of a flip's result are locally Delaunay (of five points in convex position exactly
 // one of the two triangulations is Delaunay under the perturbation), so each made tet carries
@@ -29,24 +44,27 @@ namespace dt3 {
 // Named (not anonymous) because FlipWork, declared in state.hpp, holds these types.
 namespace flip_impl {
 
-enum FlipKind : std::uint8_t { kNone = 0, k23 = 1, k32 = 2, kStuck = 3 };
+enum FlipKind : std::uint8_t { kNone = 0, k23 = 1, k32 = 2, kStuck = 3, k44 = 4 };
+
+inline bool flips(std::uint8_t kind) { return kind == k23 || kind == k32 || kind == k44; }
 
 struct FlipPlan {
   std::uint8_t kind = kNone;
   std::uint8_t f = 0;      // facet of t
-  std::uint8_t x = 0, y = 0;  // 3-2: slots in t of the edge's ends (x kept by P, y by Q)
-  TetId t = 0, u = 0, w = 0;
+  std::uint8_t x = 0, y = 0;  // 3-2 and 4-4: slots in t of the edge's ends (3-2: x kept by P)
+  TetId t = 0, u = 0, w = 0;  // w: the third tet of a 3-2, w1 of a 4-4
+  TetId v = 0;                // w2 of a 4-4
 };
 
 // One winning flip: the tets it made (with the outer facets each must test next pass), the
 // tets it consumed, and where each outer facet of a consumed tet went. A neighbour flipped in
 // the same pass finds its new partner facet here (phase B, relink).
 struct Executed {
-  TetId made[3];
-  std::uint8_t mask[3];
+  TetId made[4];
+  std::uint8_t mask[4];
   int count;
-  TetId old[3];
-  FacetRef moved[3][4];  // moved[k][h]: the new facet that old facet (old[k], h) became
+  TetId old[4];
+  FacetRef moved[4][4];  // moved[k][h]: the new facet that old facet (old[k], h) became
   int olds;
 
   void begin(int made_count, int old_count) {
@@ -70,13 +88,16 @@ FlipPlan plan_facet(const DelaunayState& s, TetId t, int f);
 // non-Delaunay, else kNone).
 FlipPlan plan_for(const DelaunayState& s, TetId t, unsigned mask);
 
-// The 2 or 3 tets a plan consumes.
-int touched_tets(const FlipPlan& p, TetId out[3]);
+// The 2, 3 or 4 tets a plan consumes.
+int touched_tets(const FlipPlan& p, TetId out[4]);
+// Tets a plan makes: 3, 2 or 4.
+inline int made_count(std::uint8_t kind) { return kind == k23 ? 3 : kind == k32 ? 2 : 4; }
 
 // Phase A: writes the made tets (slots t, u and `fresh` for a 2-3; t and u for a 3-2) with
 // their outer links still naming the consumed tets' facets, and fills `ex`.
 void exec_23(DelaunayState& s, const FlipPlan& p, TetId fresh, Executed& ex);
 void exec_32(DelaunayState& s, const FlipPlan& p, Executed& ex);
+void exec_44(DelaunayState& s, const FlipPlan& p, Executed& ex);
 
 // Phase B: outer links that name a facet of a tet flipped in the same pass (owner >= 0)
 // follow that flip's record in `done`; the others get their back link.

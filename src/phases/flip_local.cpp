@@ -4,7 +4,8 @@
 // Ranges: the points are in space-filling-curve order, and the round's splits are listed in
 // that order, so cutting the list of split tets into one chunk per thread cuts the vertex ids
 // into ranges [lo_k, hi_k) that are compact in space. Thread k takes a flip only when all of
-// its five vertices lie in its range (the infinite vertex counts as in every range).
+// its five vertices (six for a 4-4) lie in its range (the infinite vertex counts as in every
+// range).
 //
 // Why no two threads race: every tet a flip of thread k reads or writes - the consumed tets,
 // the tet across the tested facet, and the outer neighbours whose back links it writes -
@@ -46,9 +47,9 @@ class LocalFlipper {
     for (int sweep = 0; sweep < 8 && !stuck_.empty(); ++sweep) {
       std::vector<Entry> retry;
       retry.swap(stuck_);
-      const std::size_t flips = n23 + n32;
+      const std::size_t flips = n23 + n32 + n44;
       for (const Entry& e : retry) drain(e);
-      if (n23 + n32 == flips) break;
+      if (n23 + n32 + n44 == flips) break;
     }
     for (const Entry& e : stuck_) defer(e.t, e.mask);
   }
@@ -60,7 +61,7 @@ class LocalFlipper {
   }
 
   ActiveSet left;
-  std::size_t n23 = 0, n32 = 0;
+  std::size_t n23 = 0, n32 = 0, n44 = 0;
 
  private:
   struct Entry {
@@ -124,7 +125,10 @@ void LocalFlipper::step(TetId t, unsigned mask) {
       stuck_.push_back({t, static_cast<std::uint8_t>(1u << f)});
       continue;
     }
-    if (!range_.has(m.vertex(ref_tet(r), ref_facet(r))) || (p.kind == k23 && !take_slot(fresh))) {
+    // A 4-4 also reads and writes w1 and w2, whose fourth vertex is g.
+    bool mine = range_.has(m.vertex(ref_tet(r), ref_facet(r))) &&
+                (p.kind != k44 || owns(p.w));
+    if (!mine || (p.kind == k23 && !take_slot(fresh))) {
       defer(t, 1u << f);
       continue;
     }
@@ -132,6 +136,9 @@ void LocalFlipper::step(TetId t, unsigned mask) {
     if (p.kind == k23) {
       exec_23(s_, p, fresh, ex);
       ++n23;
+    } else if (p.kind == k44) {
+      exec_44(s_, p, ex);
+      ++n44;
     } else {
       exec_32(s_, p, ex);
       m.kill(p.w);
@@ -156,8 +163,9 @@ void LocalFlipper::relink_local(const Executed& ex) {
       FacetRef mine = make_ref(ex.made[i], f);
       FacetRef r = m.link_at(mine);
       TetId x = ref_tet(r);
-      if (x != ex.made[0] && x != ex.made[1] && (ex.count < 3 || x != ex.made[2]))
-        m.link_at(r) = mine;
+      bool internal = false;
+      for (int j = 0; j < ex.count; ++j) internal |= x == ex.made[j];
+      if (!internal) m.link_at(r) = mine;
     }
 }
 
@@ -202,6 +210,7 @@ void flip_locally(DelaunayState& s, ActiveSet& active, std::uint8_t epoch, Round
     fl.release(dead);
     stats.flips23 += fl.n23;
     stats.flips32 += fl.n32;
+    stats.flips44 += fl.n44;
   }
   active = std::move(left);
 }

@@ -127,6 +127,7 @@ void rounds(DelaunayState& s, const Options& opt, Stats& st) {
     }
     st.flips23 += rs.flips23;
     st.flips32 += rs.flips32;
+    st.flips44 += rs.flips44;
     ++st.rounds;
     if (opt.record_rounds) st.per_round.push_back(rs);
   }

@@ -30,7 +30,7 @@ std::string Stats::json() const {
     << ", \"flip\": " << seconds_flip << ", \"repair\": " << seconds_repair
     << ", \"degenerate\": " << seconds_degenerate << ", \"output\": " << seconds_output << "}"
     << ", \"rounds\": " << rounds << ", \"flips23\": " << flips23 << ", \"flips32\": " << flips32
-    << ", \"stars_rebuilt\": " << stars_rebuilt << ", \"degenerate_inserted\": " << degenerate_inserted
+    << ", \"flips44\": " << flips44 << ", \"stars_rebuilt\": " << stars_rebuilt << ", \"degenerate_inserted\": " << degenerate_inserted
     << ", \"located_by_walk\": " << located_by_walk << ", \"located_by_scan\": " << located_by_scan
     << ", \"predicates\": {\"orient_static\": " << orient_static
     << ", \"orient_semistatic\": " << orient_semistatic << ", \"orient_exact\": " << orient_exact
@@ -42,7 +42,7 @@ std::string Stats::json() const {
   for (std::size_t i = 0; i < per_round.size(); ++i)
     o << (i ? ", " : "") << "{\"inserted\": " << per_round[i].inserted
       << ", \"flips23\": " << per_round[i].flips23 << ", \"flips32\": " << per_round[i].flips32
-      << ", \"passes\": " << per_round[i].flip_passes << "}";
+      << ", \"flips44\": " << per_round[i].flips44 << ", \"passes\": " << per_round[i].flip_passes << "}";
   o << "]}";
   return o.str();
 }

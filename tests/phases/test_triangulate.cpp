@@ -75,6 +75,24 @@ TEST(Degenerate, Lattice20AllCubesCospherical) {
   EXPECT_EQ(test::canonical_tets(tri.tets), test::canonical_tets(test::cgal_delaunay(xyz.data(), 8000)));
 }
 
+// Grid points hold many exactly coplanar quadruples. Before the 4-4 flip, a facet whose 2-3
+// would make a flat tet stayed stuck, later rounds inserted into the stuck regions, and 18.5%
+// of 1M grid points (6.7% of 100K) were left non-Delaunay for the repair (which then took two
+// thirds of the time). With it: 0.3-0.5%.
+TEST(Degenerate, GridCoplanarQuadsFlip44) {
+  std::vector<double> xyz = generate_points(Distribution::kGrid, test::scaled(40000), 1);
+  Options opt;
+  opt.threads = 2;
+  opt.check = true;  // mesh invariants after every phase, so a bad 4-4 relink fails here
+  Triangulation tri = triangulate(xyz.data(), xyz.size() / 3, opt);
+  EXPECT_GT(tri.stats.flips44, 0u);
+  EXPECT_LT(tri.stats.nondelaunay_points_after_flip, xyz.size() / 3 / 50);  // < 2%
+  expect_verified(xyz, tri);
+  expect_neighbors_consistent(tri);
+  EXPECT_EQ(test::canonical_tets(tri.tets),
+            test::canonical_tets(test::cgal_delaunay(xyz.data(), xyz.size() / 3)));
+}
+
 TEST(Degenerate, PointsOnFourPlanes) {
   std::vector<double> xyz = generate_points(Distribution::kPlanes, 5000, 3);
   Triangulation tri = run(xyz);
