@@ -29,9 +29,9 @@ void check_tet_slots(std::size_t slots) {
 void TetMesh::resize(std::size_t slots) {
   check_tet_slots(slots);
   std::size_t old = size();
-  grow_to(data_, 8 * slots, kDeadVertex);
+  grow_to(data_, 8 * slots, static_cast<std::int32_t>(kDeadVertex));
   for (std::size_t t = old; t < slots; ++t)
-    for (int f = 0; f < 4; ++f) data_[8 * t + 4 + f] = kNoFacet;
+    for (int f = 0; f < 4; ++f) neighbors(static_cast<TetId>(t))[f] = kNoFacet;
 }
 
 void TetMesh::reserve(std::size_t slots) {

@@ -51,17 +51,17 @@ class TetMesh {
  public:
   std::size_t size() const { return data_.size() / 8; }  // slots, live or dead
 
-  VertexId* tet(TetId t) { return &data_[8 * std::size_t{t}]; }
-  const VertexId* tet(TetId t) const { return &data_[8 * std::size_t{t}]; }
-  VertexId vertex(TetId t, int i) const { return data_[8 * std::size_t{t} + i]; }
-  FacetRef neighbor(TetId t, int f) const { return data_[8 * std::size_t{t} + 4 + f]; }
-  FacetRef* neighbors(TetId t) { return &data_[8 * std::size_t{t} + 4]; }
-  const FacetRef* neighbors(TetId t) const { return &data_[8 * std::size_t{t} + 4]; }
+  VertexId* tet(TetId t) { return word(8 * std::size_t{t}); }
+  const VertexId* tet(TetId t) const { return word(8 * std::size_t{t}); }
+  VertexId vertex(TetId t, int i) const { return *word(8 * std::size_t{t} + i); }
+  FacetRef neighbor(TetId t, int f) const { return *word(8 * std::size_t{t} + 4 + f); }
+  FacetRef* neighbors(TetId t) { return word(8 * std::size_t{t} + 4); }
+  const FacetRef* neighbors(TetId t) const { return word(8 * std::size_t{t} + 4); }
   // The link stored at facet r (4 * tet + facet).
-  FacetRef& link_at(FacetRef r) { return data_[8 * std::size_t{ref_tet(r)} + 4 + ref_facet(r)]; }
-  FacetRef link_at(FacetRef r) const { return data_[8 * std::size_t{ref_tet(r)} + 4 + ref_facet(r)]; }
+  FacetRef& link_at(FacetRef r) { return *word(8 * std::size_t{ref_tet(r)} + 4 + ref_facet(r)); }
+  FacetRef link_at(FacetRef r) const { return *word(8 * std::size_t{ref_tet(r)} + 4 + ref_facet(r)); }
 
-  bool is_dead(TetId t) const { return data_[8 * std::size_t{t}] == kDeadVertex; }
+  bool is_dead(TetId t) const { return vertex(t, 0) == kDeadVertex; }
   // Local slot of the ghost vertex, or -1 for a real tet. (Hot: inline and branch-light.)
   int ghost_slot(TetId t) const {
     const VertexId* v = tet(t);
@@ -87,16 +87,26 @@ class TetMesh {
   // Grows to `slots` tets (new slots dead). Throws dt3::Error(kResources) past kMaxTets.
   void resize(std::size_t slots);
   void reserve(std::size_t slots);
-  void kill(TetId t) { data_[8 * std::size_t{t}] = kDeadVertex; }
+  void kill(TetId t) { tet(t)[0] = kDeadVertex; }
   // Takes over a whole new set of records (8 words per tet), e.g. after a renumbering.
-  void assign_records(std::vector<std::uint32_t>&& records) { data_ = std::move(records); }
+  void assign_records(std::vector<std::int32_t>&& records) { data_ = std::move(records); }
+  // Gives the record buffer away (the mesh is empty afterwards): the output reuses it in
+  // place as its neighbour array instead of allocating a second mesh-sized one.
+  std::vector<std::int32_t> take_records() { return std::move(data_); }
   std::size_t capacity() const { return data_.capacity() / 8; }
 
-  // Every record, for tests that compare whole meshes.
-  const std::vector<std::uint32_t>& records() const { return data_; }
+  // Every record as unsigned words, for tests that compare whole meshes.
+  std::vector<std::uint32_t> records() const { return {tet(0), tet(0) + data_.size()}; }
 
  private:
-  std::vector<std::uint32_t> data_;
+  // The words are stored as int32 so that the buffer can become the output's
+  // std::vector<int32_t> neighbour array; they are read and written as uint32 (access through
+  // the unsigned counterpart of the stored type is allowed aliasing).
+  VertexId* word(std::size_t i) { return reinterpret_cast<VertexId*>(data_.data() + i); }
+  const VertexId* word(std::size_t i) const {
+    return reinterpret_cast<const VertexId*>(data_.data() + i);
+  }
+  std::vector<std::int32_t> data_;
 };
 
 // Throws dt3::Error(kResources) when `slots` tets exceed kMaxTets (32-bit facet links);

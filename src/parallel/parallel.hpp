@@ -117,9 +117,10 @@ inline void atomic_max(std::uint64_t& word, std::uint64_t value) {
   }
 }
 
-inline void atomic_min(std::uint32_t& word, std::uint32_t value) {
-  std::atomic_ref<std::uint32_t> a(word);
-  std::uint32_t cur = a.load(std::memory_order_relaxed);
+template <class Word>
+inline void atomic_min(Word& word, Word value) {
+  std::atomic_ref<Word> a(word);
+  Word cur = a.load(std::memory_order_relaxed);
   while (cur > value && !a.compare_exchange_weak(cur, value, std::memory_order_relaxed)) {
   }
 }

@@ -6,7 +6,8 @@
 // threads' ranges, and facets that could not flip yet. A pass tests the masked facets of each
 // active tet; the first locally non-Delaunay facet that can flip makes the tet a candidate.
 // Candidates that touch a common tet are settled by a vote: each writes its id (its index in
-// the active list) as an atomic min into every tet it touches and goes ahead only if it holds
+// the active list) as an atomic min into every tet it touches (the insertion's vote array,
+// free between rounds) and goes ahead only if it holds
 // all of them; losers are tested again next pass. Facets that are non-Delaunay but cannot
 // flip are kept in s.suspects for the repair. No point moves during the passes: at the end,
 // every pending point whose tet was rewritten walks to the tet that now holds it.
@@ -56,13 +57,13 @@ void decide(DelaunayState& s, const ActiveSet& active, FlipWork& w) {
     TetId tt[4];
     if (!flips(w.plans[i].kind)) return;
     for (int j = 0, k = touched_tets(w.plans[i], tt); j < k; ++j)
-      std::atomic_ref<std::uint32_t>(s.flip_vote[tt[j]]).store(0xFFFFFFFFu, std::memory_order_relaxed);
+      std::atomic_ref<std::uint64_t>(s.vote[tt[j]]).store(~std::uint64_t{0}, std::memory_order_relaxed);
   });
   parallel_for(s.rt, na, [&](std::size_t i) {
     TetId tt[4];
     if (!flips(w.plans[i].kind)) return;
     for (int j = 0, k = touched_tets(w.plans[i], tt); j < k; ++j)
-      atomic_min(s.flip_vote[tt[j]], static_cast<std::uint32_t>(i));
+      atomic_min(s.vote[tt[j]], static_cast<std::uint64_t>(i));
   });
   w.outcome.resize(na);
   parallel_for(s.rt, na, [&](std::size_t i) {
@@ -71,7 +72,7 @@ void decide(DelaunayState& s, const ActiveSet& active, FlipWork& w) {
     if (p.kind == kNone) return void(w.outcome[i] = kDrop);
     TetId tt[4];
     bool won = true;
-    for (int j = 0, k = touched_tets(p, tt); j < k; ++j) won &= s.flip_vote[tt[j]] == i;
+    for (int j = 0, k = touched_tets(p, tt); j < k; ++j) won &= s.vote[tt[j]] == i;
     w.outcome[i] = won ? kWin : kLose;
   });
   w.winners.clear();
@@ -180,7 +181,7 @@ void flip_phase(DelaunayState& s, ActiveSet& active, RoundStats& stats) {
       w.stuck.clear();
       retried_stuck = true;
     }
-    grow_to(s.flip_vote, s.mesh.size(), 0xFFFFFFFFu);
+    grow_to(s.vote, s.mesh.size(), std::uint64_t{0});
     decide(s, active, w);
     ++stats.flip_passes;
     if (w.winners.empty()) {

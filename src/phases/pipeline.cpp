@@ -17,6 +17,7 @@
 #include "phases/batches.hpp"
 #include "phases/conflict.hpp"
 #include "phases/memory_budget.hpp"
+#include "phases/output.hpp"
 #include "phases/repair.hpp"
 #include "phases/state.hpp"
 
@@ -93,8 +94,13 @@ void reorder(DelaunayState& s) {
 void rounds(DelaunayState& s, const Options& opt, Stats& st) {
   ActiveSet touched;
   std::size_t sorted_at = 0;  // mesh size at the last renumbering
+  // A renumbering needs a second record buffer for a moment, so a late one set the peak of
+  // the whole run (at 1M points: 765 MB, at 5.9M of 6.8M tets). Measured back to back, the
+  // run was no slower without it (the rounds left insert few points), so renumbering stops
+  // at 3/4 of the expected final size (about 6.8 tets per point, ghosts included).
+  const std::size_t late = s.vertices() * 51 / 10;
   for (;;) {
-    if (s.mesh.size() >= 65536 && 2 * s.mesh.size() >= 3 * sorted_at) {
+    if (s.mesh.size() >= 65536 && 2 * s.mesh.size() >= 3 * sorted_at && s.mesh.size() < late) {
       auto tr = Clock::now();
       reorder(s);
       sorted_at = s.mesh.size();
@@ -131,28 +137,6 @@ void rounds(DelaunayState& s, const Options& opt, Stats& st) {
     ++st.rounds;
     if (opt.record_rounds) st.per_round.push_back(rs);
   }
-}
-
-void output(const DelaunayState& s, Triangulation& tri) {
-  const std::size_t slots = s.mesh.size();
-  auto real = [&](std::size_t t) {
-    return !s.mesh.is_dead(static_cast<TetId>(t)) && !s.mesh.is_ghost(static_cast<TetId>(t));
-  };
-  std::vector<std::uint32_t> scan;
-  std::size_t m = exclusive_scan(s.rt, slots, [&](std::size_t t) { return real(t) ? 1u : 0u; }, scan);
-  reserve_huge(tri.tets, 4 * m);
-  reserve_huge(tri.neighbors, 4 * m);
-  tri.tets.resize(4 * m);
-  tri.neighbors.resize(4 * m);
-  parallel_for(s.rt, slots, [&](std::size_t t) {
-    if (!real(t)) return;
-    std::size_t o = scan[t];
-    for (int i = 0; i < 4; ++i) {
-      tri.tets[4 * o + i] = s.orig[s.mesh.vertex(static_cast<TetId>(t), i)];
-      TetId u = ref_tet(s.mesh.neighbor(static_cast<TetId>(t), i));
-      tri.neighbors[4 * o + i] = real(u) ? static_cast<std::int32_t>(scan[u]) : -1;
-    }
-  });
 }
 
 }  // namespace
@@ -194,7 +178,7 @@ Triangulation triangulate(const double* xyz, std::size_t n, const Options& opt) 
   check(s, opt, "cavity insertion");
 
   t = Clock::now();
-  output(s, tri);
+  write_output(s, tri);
   st.tets = tri.size();
   st.seconds_output = since(t);
   PredicateCounts pc = predicate_counts();

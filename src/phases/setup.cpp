@@ -161,7 +161,6 @@ void build_first_mesh(DelaunayState& s, const VertexId v[4]) {
   s.mesh.reserve(expected);
   reserve_huge(s.vote, expected);
   reserve_huge(s.owner, expected);
-  reserve_huge(s.flip_vote, expected);
   reserve_huge(s.flip_epoch, expected);
   s.mesh.resize(5);
   s.mesh.set_tet(0, v[0], v[1], v[2], v[3]);

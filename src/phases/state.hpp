@@ -46,10 +46,9 @@ struct DelaunayState {
   std::vector<TetId> suspects;        // tets left with an unflippable non-Delaunay facet
 
   // Scratch sized to the mesh, reused across rounds.
-  std::vector<std::uint64_t> vote;
+  std::vector<std::uint64_t> vote;      // per tet: insertion vote, then the flip passes' vote
   std::vector<std::int32_t> owner;    // per tet: index of the split/flip consuming it, or -1
   std::vector<std::uint32_t> scan;
-  std::vector<std::uint32_t> flip_vote;  // per tet: lowest candidate id touching it
   std::vector<std::uint8_t> flip_epoch;  // per tet: (flip phase number mod 256) that last wrote it
   std::uint32_t flip_phases = 0;
   std::unique_ptr<FlipWork, FlipWorkDeleter> flip_work;

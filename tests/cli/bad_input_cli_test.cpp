@@ -479,11 +479,12 @@ TEST(CliMemory, AddressSpaceLimitIsCheckedUpFront) {
 TEST(CliMemory, AllocationFailurePastTheCheckIsResourcesErrorNotACrash) {
   if (kAddressSanitizer) GTEST_SKIP() << "ulimit -v cannot apply under AddressSanitizer";
   ScratchDir dir;
-  std::string pts = write_uniform_npy(dir, 100000);
+  std::string pts = write_uniform_npy(dir, 200000);
   // DT3_MEMORY_LIMIT lifts the up-front check, so an allocation really fails (one thread:
-  // the failure then never falls inside a parallel region).
+  // the failure then never falls inside a parallel region). 200K points: since the output
+  // reuses the mesh buffer, 100K points fit in 80 MB of address space.
   expect_cli_error(dir, "triangulate " + pts + " -o m.ele -t 1", 7,
-                   {"out of memory triangulating 100000 points"},
+                   {"out of memory triangulating 200000 points"},
                    "ulimit -v 80000; DT3_MEMORY_LIMIT=1T");
 }
 

@@ -1,0 +1,15 @@
+// output.hpp - from the working mesh to the Triangulation's arrays, without a second mesh.
+#pragma once
+
+#include "dt3/triangulate.hpp"
+#include "phases/state.hpp"
+
+namespace dt3 {
+
+// Frees the state's working arrays (votes, owners, point locations, flip lists) and turns the
+// mesh into tri.tets and tri.neighbors: the real tets, numbered in slot order, with input
+// point indices. The mesh's record buffer becomes tri.neighbors in place, so the peak is the
+// mesh plus the 16 bytes per tet of tri.tets, not two meshes. The mesh is empty afterwards.
+void write_output(DelaunayState& s, Triangulation& tri);
+
+}  // namespace dt3
