@@ -19,7 +19,32 @@ void replaced(const VertexId vt[4], int i, VertexId e, VertexId out[4]) {
   for (int k = 0; k < 4; ++k) out[k] = k == i ? e : vt[k];
 }
 
-bool try_32(const DelaunayState& s, FlipPlan& plan, const VertexId vt[4], VertexId e) {
+// Signs of t with facet slot z replaced by e, each computed at most once per plan: a 3-2 on
+// the edge opposite z needs those of the edge's two ends, a 2-3 (or 4-4) all three.
+class Sides {
+ public:
+  Sides(const DelaunayState& s, const VertexId* vt, VertexId e) : s_(s), vt_(vt), e_(e) {}
+  Sign operator()(int z) {
+    if (!(known_ >> z & 1u)) sign_[z] = compute(z), known_ |= 1u << z;
+    return sign_[z];
+  }
+
+ private:
+  Sign compute(int z) const {
+    VertexId nv[4];
+    replaced(vt_, z, e_, nv);
+    for (int k = 0; k < 4; ++k)
+      if (nv[k] == kGhostVertex) return Sign::kPositive;  // ghosts are positive by construction
+    return s_.pred.orient3d(s_.point(nv[0]), s_.point(nv[1]), s_.point(nv[2]), s_.point(nv[3]));
+  }
+  const DelaunayState& s_;
+  const VertexId* vt_;
+  VertexId e_;
+  unsigned known_ = 0;
+  Sign sign_[4];
+};
+
+bool try_32(const DelaunayState& s, FlipPlan& plan, const VertexId vt[4], Sides& side) {
   const TetMesh& m = s.mesh;
   const int f = plan.f;
   for (int z = 0; z < 4; ++z) {
@@ -30,10 +55,8 @@ bool try_32(const DelaunayState& s, FlipPlan& plan, const VertexId vt[4], Vertex
     int uz = local_index(m, plan.u, vt[z]);
     TetId w = ref_tet(m.neighbor(plan.t, z));
     if (w != ref_tet(m.neighbor(plan.u, uz))) continue;  // edge (x,y) has more than 3 tets
-    VertexId pv[4], qv[4];
-    replaced(vt, y, e, pv);
-    replaced(vt, x, e, qv);
-    if (!positive_or_ghost(s, pv) || !positive_or_ghost(s, qv)) continue;
+    // P = t with y -> e, Q = t with x -> e.
+    if (side(y) != Sign::kPositive || side(x) != Sign::kPositive) continue;
     plan.kind = k32, plan.x = static_cast<std::uint8_t>(x), plan.y = static_cast<std::uint8_t>(y);
     plan.w = w;
     return true;
@@ -72,16 +95,11 @@ bool try_44(const DelaunayState& s, FlipPlan& plan, const VertexId vt[4], Vertex
 // 2-3 when all three tets t with z -> e (z a vertex of the facet) are positive; 4-4 when
 // exactly one is flat and the others positive; else the facet is stuck.
 std::uint8_t try_23_or_44(const DelaunayState& s, FlipPlan& plan, const VertexId vt[4],
-                          VertexId e) {
+                          VertexId e, Sides& side) {
   int flat = -1;
   for (int z = 0; z < 4; ++z) {
     if (z == plan.f) continue;
-    VertexId nv[4];
-    replaced(vt, z, e, nv);
-    if (nv[0] == kGhostVertex || nv[1] == kGhostVertex || nv[2] == kGhostVertex ||
-        nv[3] == kGhostVertex)
-      continue;
-    Sign o = s.pred.orient3d(s.point(nv[0]), s.point(nv[1]), s.point(nv[2]), s.point(nv[3]));
+    const Sign o = side(z);
     if (o == Sign::kNegative || (o == Sign::kZero && flat >= 0)) return kStuck;
     if (o == Sign::kZero) flat = z;
   }
@@ -112,8 +130,9 @@ FlipPlan plan_facet(const DelaunayState& s, TetId t, int f) {
   VertexId vt[4];
   for (int k = 0; k < 4; ++k) vt[k] = m.vertex(t, k);
   VertexId e = m.vertex(plan.u, ref_facet(r));
-  if (try_32(s, plan, vt, e)) return plan;
-  plan.kind = try_23_or_44(s, plan, vt, e);
+  Sides side(s, vt, e);
+  if (try_32(s, plan, vt, side)) return plan;
+  plan.kind = try_23_or_44(s, plan, vt, e, side);
   return plan;
 }
 

@@ -82,6 +82,10 @@ double score(const DelaunayState& s, TetId t, const double* q) {
   return -det;
 }
 
+// Key = round stamp (8 bits) | score (the top 24 bits of the float, made unsigned-ordered)
+// | ~v, so that the lowest id wins a tie. A key of this round beats every key left from an
+// earlier round (and every value the flip passes leave, all below 2^32), so the vote array
+// needs no reset between rounds; when the stamp wraps it is cleared once (next_vote_stamp).
 std::uint64_t vote_key(const DelaunayState& s, VertexId v) {
   std::uint32_t bits = 0;
   if (s.rule == InsertionRule::kCircumcenter) {
@@ -89,7 +93,14 @@ std::uint64_t vote_key(const DelaunayState& s, VertexId v) {
     std::memcpy(&bits, &f, 4);
     bits = (bits & 0x80000000u) ? ~bits : (bits | 0x80000000u);
   }
-  return (std::uint64_t{bits} << 32) | std::uint32_t(~v);
+  return (std::uint64_t{s.vote_stamp} << 56) | (std::uint64_t{bits >> 8} << 32) |
+         std::uint32_t(~v);
+}
+
+void next_vote_stamp(DelaunayState& s) {
+  if (++s.vote_stamp != 0) return;
+  parallel_for(s.rt, s.vote.size(), [&](std::size_t t) { s.vote[t] = 0; });
+  s.vote_stamp = 1;
 }
 
 // Strictly inside all four facet planes of a real tet.
@@ -157,10 +168,6 @@ TetId relocate_in_split(const DelaunayState& s, const Split& sp, const double* q
 
 namespace {
 
-void reset_vote(DelaunayState& s, TetId t) {  // several points may reset one tet's vote
-  std::atomic_ref<std::uint64_t>(s.vote[t]).store(0, std::memory_order_relaxed);
-}
-
 // Votes: a point inside the hull on its tet, a point outside on every ghost of its patch and
 // its ring. Returns the winners, in id order: split (inside) and hull (outside) ones apart.
 void vote(DelaunayState& s, std::vector<VertexId>& split_w, std::vector<VertexId>& hull_w) {
@@ -169,13 +176,7 @@ void vote(DelaunayState& s, std::vector<VertexId>& split_w, std::vector<VertexId
     for (int j = 0; j < hp.size; ++j) f(hp.ghost[j]);
     for (int j = 0; j < hp.rings; ++j) f(hp.ring[j]);
   };
-  parallel_for(s.rt, np, [&](std::size_t i) {
-    VertexId v = s.pending[i];
-    HullPatch hp;
-    reset_vote(s, s.loc[v]);
-    if (s.mesh.is_ghost(s.loc[v]) && hull_patch(s, s.loc[v], s.point(v), hp))
-      each_ghost(hp, [&](TetId g) { reset_vote(s, g); });
-  });
+  next_vote_stamp(s);
   parallel_for(s.rt, np, [&](std::size_t i) {
     VertexId v = s.pending[i];
     HullPatch hp;
