@@ -15,10 +15,11 @@ namespace dt3 {
 
 // Peak resident bytes of a triangulation, measured with `dt3 triangulate --stats -`
 // (peak_rss_bytes, uniform points, 2 threads), since the big arrays are reserved once from
-// the point count: 200K points 760 B/point, 1M 770 B/point, 1.4M 760 B/point. The constant
-// is about 1.3x those, so the check refuses only what would really not fit (20M points must
-// fit in 24 GiB). It is the one place to change when the footprint shrinks.
-inline constexpr std::size_t kPeakBytesPerPoint = 1000;
+// the point count: 200K points 523 B/point, 1M 494 B/point, 2M 468 B/point (since the output
+// reuses the mesh buffer; 760-770 before). The constant is about 1.3x those, so the check
+// refuses only what would really not fit. It is the one place to change when the footprint
+// shrinks.
+inline constexpr std::size_t kPeakBytesPerPoint = 680;
 inline constexpr std::size_t kPeakBytesFixed = std::size_t{64} << 20;  // runtime, thread pools
 // Under an address-space limit (ulimit -v) each thread beyond the first also reserves a malloc
 // arena (64 MiB) and a stack (8 MiB) that count against it without being resident: 200K

@@ -46,9 +46,9 @@ TEST(MemoryBudget, EstimateGrowsWithThePointsAndSaturates) {
 
 TEST(MemoryBudget, EstimateCoversTheMeasuredPeak) {
   // Measured with `dt3 triangulate --stats -` (peak_rss_bytes), uniform points, 2 threads.
-  EXPECT_GE(estimated_peak_bytes(200000), std::size_t{207675392});
-  EXPECT_GE(estimated_peak_bytes(1000000), std::size_t{779653120});
-  EXPECT_GE(estimated_peak_bytes(2000000), std::size_t{1668653056});
+  EXPECT_GE(estimated_peak_bytes(200000), std::size_t{104521728});
+  EXPECT_GE(estimated_peak_bytes(1000000), std::size_t{494206976});
+  EXPECT_GE(estimated_peak_bytes(2000000), std::size_t{935702528});
 }
 
 TEST(MemoryBudget, CheckNamesNeedAvailableAndSource) {
