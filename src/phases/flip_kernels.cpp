@@ -280,9 +280,7 @@ void relink(DelaunayState& s, const std::vector<Executed>& done, const Executed&
     for (int f = 0; f < 4; ++f) {
       FacetRef mine = make_ref(ex.made[i], f);
       FacetRef r = m.link_at(mine);
-      bool internal = false;
-      for (int j = 0; j < ex.count; ++j) internal |= ref_tet(r) == ex.made[j];
-      if (internal) continue;
+      if (ex.made_here(ref_tet(r))) continue;
       std::int32_t o = s.owner[ref_tet(r)];
       if (o >= 0)
         m.link_at(mine) = done[o].moved_facet(r);

@@ -72,6 +72,11 @@ struct Executed {
     for (auto& row : moved)
       for (auto& r : row) r = kNoFacet;
   }
+  bool made_here(TetId t) const {  // one of this flip's own tets (an inner facet's other side)
+    for (int j = 0; j < count; ++j)
+      if (made[j] == t) return true;
+    return false;
+  }
   FacetRef moved_facet(FacetRef r) const {
     int k = 0;
     while (old[k] != ref_tet(r)) ++k;

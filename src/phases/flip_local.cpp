@@ -170,17 +170,15 @@ void LocalFlipper::step(TetId t, unsigned mask) {
   }
 }
 
-// Nothing else flips beside this flip, so every outer neighbour simply gets its back link.
+// flip_impl::relink without the owner lookup: nothing else flips beside this flip, so every
+// outer neighbour simply gets its back link.
 void LocalFlipper::relink_local(const Executed& ex) {
   TetMesh& m = s_.mesh;
   for (int i = 0; i < ex.count; ++i)
     for (int f = 0; f < 4; ++f) {
       FacetRef mine = make_ref(ex.made[i], f);
       FacetRef r = m.link_at(mine);
-      TetId x = ref_tet(r);
-      bool internal = false;
-      for (int j = 0; j < ex.count; ++j) internal |= x == ex.made[j];
-      if (!internal) m.link_at(r) = mine;
+      if (!ex.made_here(ref_tet(r))) m.link_at(r) = mine;
     }
 }
 

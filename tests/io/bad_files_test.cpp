@@ -14,6 +14,7 @@
 #include "dt3/io.hpp"
 #include "io/atomic_file.hpp"
 #include "io/io_test_util.hpp"
+#include "support/expect_error.hpp"
 
 namespace dt3 {
 namespace {
@@ -59,16 +60,8 @@ std::vector<Format> formats() {
 // Expects code and a one-line message holding every needle.
 void expect_refused(const Reader& read, const std::string& path, ErrorCode code,
                     std::initializer_list<std::string> needles) {
-  try {
-    read(path);
-    ADD_FAILURE() << path << ": expected ErrorCode " << static_cast<int>(code);
-  } catch (const Error& e) {
-    const std::string what = e.what();
-    EXPECT_EQ(static_cast<int>(e.code()), static_cast<int>(code)) << what;
-    EXPECT_EQ(what.find('\n'), std::string::npos) << "not one line: " << what;
-    for (const std::string& needle : needles)
-      EXPECT_NE(what.find(needle), std::string::npos) << "lacks '" << needle << "': " << what;
-  }
+  SCOPED_TRACE(path);
+  test::expect_refused([&] { read(path); }, code, needles);
 }
 
 class BadFile : public testing::TestWithParam<int> {

@@ -13,6 +13,7 @@
 #include "dt3/generate.hpp"
 #include "dt3/triangulate.hpp"
 #include "dt3/verify.hpp"
+#include "support/expect_error.hpp"
 
 namespace dt3 {
 namespace {
@@ -25,20 +26,7 @@ std::vector<double> cube() {
   return {0, 0, 0, 1, 0, 0.1, 0, 1, 0.2, 1, 1, 0.3, 0.1, 0, 1, 1, 0.2, 1, 0, 1, 1.1, 1, 1, 1.2};
 }
 
-// Runs f, expecting dt3::Error with `code`, a one-line message containing every needle.
-template <class F>
-void expect_refused(F&& f, ErrorCode code, std::initializer_list<std::string> needles) {
-  try {
-    f();
-    ADD_FAILURE() << "expected ErrorCode " << static_cast<int>(code) << ", nothing thrown";
-  } catch (const Error& e) {
-    const std::string what = e.what();
-    EXPECT_EQ(static_cast<int>(e.code()), static_cast<int>(code)) << what;
-    EXPECT_EQ(what.find('\n'), std::string::npos) << "not one line: " << what;
-    for (const std::string& needle : needles)
-      EXPECT_NE(what.find(needle), std::string::npos) << "lacks '" << needle << "': " << what;
-  }
-}
+using test::expect_refused;
 
 void expect_refused_points(const std::vector<double>& xyz, ErrorCode code,
                            std::initializer_list<std::string> needles, const Options& opt = {}) {
