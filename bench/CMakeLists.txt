@@ -13,8 +13,11 @@ if(CGAL_FOUND)
   add_executable(cgal_triangulate cgal_triangulate.cpp)
   target_link_libraries(cgal_triangulate PRIVATE dt3::dt3 CGAL::CGAL)
   # CGAL_TBB_support defines CGAL::TBB_support (CGAL_LINKED_WITH_TBB) only once TBB is found.
-  find_package(TBB QUIET)
-  include(CGAL_TBB_support OPTIONAL)
+  # CONFIG: oneTBB 2021 ships a config file, never CGAL's old FindTBB.cmake.
+  find_package(TBB CONFIG QUIET)
+  # By full path: CMAKE_MODULE_PATH is empty here when CGAL was already found elsewhere
+  # (tests/), so include(CGAL_TBB_support) silently found nothing.
+  include(${CGAL_DIR}/CGAL_TBB_support.cmake OPTIONAL)
   if(TARGET CGAL::TBB_support)
     target_link_libraries(cgal_triangulate PRIVATE CGAL::TBB_support)
   else()
