@@ -1,6 +1,7 @@
 // output.cpp - see output.hpp.
 //
-// Invariant used by the in-place move: real tet t gets output number o(t) <= t, and its four
+// Invariant used by the in-place move: real tet t gets output number o(t) <= t (numbers follow
+// slot order, skipping ghosts and dead slots), and its four
 // neighbour words go to positions 4 o .. 4 o + 3 of the buffer, which lie below t's own record
 // (8 t .. 8 t + 7). Moving the tets in increasing slot order therefore only ever overwrites
 // records already moved.
@@ -11,6 +12,7 @@
 
 #include <cstring>
 
+#include "mesh/tet_order.hpp"
 #include "parallel/memory.hpp"
 
 namespace dt3 {
@@ -26,6 +28,7 @@ void release_scratch(DelaunayState& s) {
   free_vector(s.vote), free_vector(s.owner), free_vector(s.scan);
   free_vector(s.flip_epoch), free_vector(s.loc), free_vector(s.nonstrict);
   free_vector(s.pending), free_vector(s.level), free_vector(s.suspects);
+  free_vector(s.pts);  // the output needs only the ids
   free_vector(s.free_slots);
   s.flip_work.reset();
 }
@@ -46,34 +49,48 @@ void write_output(DelaunayState& s, Triangulation& tri) {
   release_scratch(s);
   TetMesh& mesh = s.mesh;
   const std::size_t slots = mesh.size();
-  std::vector<std::uint32_t> scan;  // scan[t]: output number of t; scan[t + 1] > scan[t] iff real
-  const std::size_t m = exclusive_scan(
-      s.rt, slots,
-      [&](std::size_t t) {
-        TetId u = static_cast<TetId>(t);
-        return !mesh.is_dead(u) && !mesh.is_ghost(u) ? 1u : 0u;
-      },
-      scan);
-  auto real = [&](TetId t) { return scan[t + 1] != scan[t]; };
+  // Output numbers in slot order without a per-tet scan array: each chunk counts its real
+  // tets, then numbers them from its chunk's offset.
+  const int chunks = slots < 65536 ? 1 : s.rt.threads;
+  auto begin_of = [&](int c) { return slots * static_cast<std::size_t>(c) / chunks; };
+  auto real = [&](TetId t) { return !mesh.is_dead(t) && !mesh.is_ghost(t); };
+  std::vector<std::size_t> base(chunks + 1, 0);
+  parallel_tasks(s.rt, chunks, [&](int c) {
+    for (std::size_t t = begin_of(c); t < begin_of(c + 1); ++t) base[c + 1] += real(static_cast<TetId>(t));
+  });
+  for (int c = 0; c < chunks; ++c) base[c + 1] += base[c];
+  const std::size_t m = base[chunks];
   reserve_huge(tri.tets, 4 * m);
   tri.tets.resize(4 * m);
-  // Pass 1 (parallel): each real tet writes its vertices to tri.tets and rewrites its own
-  // link words as output neighbour numbers (-1 on the hull); it reads only its own record.
-  parallel_for(s.rt, slots, [&](std::size_t i) {
-    const TetId t = static_cast<TetId>(i);
-    if (!real(t)) return;
-    const std::size_t o = scan[t];
-    FacetRef* nb = mesh.neighbors(t);
-    for (int k = 0; k < 4; ++k) {
-      tri.tets[4 * o + k] = s.orig[mesh.vertex(t, k)];
-      const TetId u = ref_tet(nb[k]);
-      nb[k] = real(u) ? scan[u] : 0xFFFFFFFFu;  // -1 as int32
+  // Pass 1: each real tet writes its input vertex ids to tri.tets, then its output number
+  // over its first vertex word (kNoTet for the others); it touches only its own record.
+  parallel_tasks(s.rt, chunks, [&](int c) {
+    std::size_t o = base[c];
+    for (std::size_t i = begin_of(c); i < begin_of(c + 1); ++i) {
+      const TetId t = static_cast<TetId>(i);
+      VertexId* v = mesh.tet(t);
+      if (!real(t)) {
+        v[0] = kNoTet;
+        continue;
+      }
+      for (int k = 0; k < 4; ++k) tri.tets[4 * o + k] = s.orig[v[k]];
+      v[0] = static_cast<VertexId>(o++);
     }
   });
-  // Pass 2 (in slot order, see the invariant at the top): pack the neighbour words.
+  free_vector(s.orig);
+  // Pass 2: links become output neighbour numbers (kNoTet = -1 as int32 on the hull).
+  parallel_for(s.rt, slots, [&](std::size_t i) {
+    const TetId t = static_cast<TetId>(i);
+    if (mesh.vertex(t, 0) == kNoTet) return;
+    FacetRef* nb = mesh.neighbors(t);
+    for (int k = 0; k < 4; ++k) nb[k] = mesh.vertex(ref_tet(nb[k]), 0);
+  });
+  // Pass 3 (in slot order, see the invariant at the top): pack the neighbour words.
   std::vector<std::int32_t> words = mesh.take_records();
-  for (std::size_t t = 0; t < slots; ++t)
-    if (scan[t + 1] != scan[t]) std::memmove(&words[4 * scan[t]], &words[8 * t + 4], 16);
+  for (std::size_t t = 0; t < slots; ++t) {
+    const auto o = static_cast<std::uint32_t>(words[8 * t]);
+    if (o != kNoTet) std::memmove(&words[4 * std::size_t{o}], &words[8 * t + 4], 16);
+  }
   words.resize(4 * m);
   release_tail(words, 4 * m);
   tri.neighbors = std::move(words);
