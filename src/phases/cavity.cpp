@@ -36,23 +36,39 @@ constexpr TetId kNotFound = 0xFFFFFFFFu;
 // Visibility walk, stochastic: it leaves by a facet q is beyond, chosen by a hash of the step
 // among all such facets, because a walk that always prefers the same facets can cycle forever
 // on a mesh that is not yet Delaunay (seen at 20M points). Deterministic all the same; the
-// step limit and the scan in locate() stay as the last resort.
+// step limit and the scan in locate() stay as the last resort. Each real tet costs at most
+// three orient3d: one pass gives both the answer and the exits, and the facet it entered by
+// is skipped, since q lies strictly on its inner side (it was strictly beyond it from the
+// other side; not so after leaving a ghost, where q may lie on the hull plane).
 TetId walk(const DelaunayState& s, TetId t, const double* q, bool* boundary) {
   const TetMesh& m = s.mesh;
   std::uint64_t h = 0x9E3779B97F4A7C15ull ^ t;
+  int from = -1;
   for (std::uint32_t step = 0; step < (1u << 16); ++step) {
-    if (holds(s, t, q, boundary)) return t;
-    int g = m.ghost_slot(t);
+    const int g = m.ghost_slot(t);
     if (g >= 0) {
-      t = ref_tet(m.neighbor(t, g));
+      if (orient_replaced(m, s.pts.data(), s.pred, t, g, q) == Sign::kPositive) {
+        *boundary = false;
+        return t;
+      }
+      t = ref_tet(m.neighbor(t, g)), from = -1;
       continue;
     }
     int exits[4], n = 0;
-    for (int i = 0; i < 4; ++i)
-      if (orient_replaced(m, s.pts.data(), s.pred, t, i, q) == Sign::kNegative) exits[n++] = i;
-    if (n == 0) return kNotFound;  // (holds() said no, so this cannot happen)
+    bool zero = false;
+    for (int i = 0; i < 4; ++i) {
+      if (i == from) continue;
+      const Sign o = orient_replaced(m, s.pts.data(), s.pred, t, i, q);
+      if (o == Sign::kNegative) exits[n++] = i;
+      zero |= o == Sign::kZero;
+    }
+    if (n == 0) {
+      *boundary = zero;
+      return t;
+    }
     h ^= h << 13, h ^= h >> 7, h ^= h << 17;  // xorshift64
-    t = ref_tet(m.neighbor(t, exits[h % static_cast<std::uint64_t>(n)]));
+    const FacetRef r = m.neighbor(t, exits[h % static_cast<std::uint64_t>(n)]);
+    t = ref_tet(r), from = ref_facet(r);
   }
   return kNotFound;
 }
