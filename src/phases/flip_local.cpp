@@ -43,10 +43,7 @@ class LocalFlipper {
   // flip (most become Delaunay or flippable once their neighbours have flipped) while that
   // makes progress; what is still stuck goes to the vote passes.
   void run(const ActiveSet& a, std::size_t begin, std::size_t end) {
-    for (std::size_t i = begin; i < end; ++i) {
-      prefetch_ahead(a, i, end);
-      drain({a.tets[i], a.masks[i]});
-    }
+    for (std::size_t i = begin; i < end; ++i) drain({a.tets[i], a.masks[i]});
     for (int sweep = 0; sweep < 8 && !stuck_.empty(); ++sweep) {
       std::vector<Entry> retry;
       retry.swap(stuck_);
@@ -71,18 +68,6 @@ class LocalFlipper {
     TetId t;
     std::uint8_t mask;
   };
-
-  // The first test of an entry reads the tet across its masked facet: a cache miss on a
-  // record nobody has touched lately (26% of the planning time without this). Two stages: the
-  // entry's own record 16 ahead, then, once that is likely cached, its neighbour 8 ahead.
-  void prefetch_ahead(const ActiveSet& a, std::size_t i, std::size_t end) const {
-    if (i + 16 < end) __builtin_prefetch(s_.mesh.tet(a.tets[i + 16]));
-    if (i + 8 >= end) return;
-    const TetId t = a.tets[i + 8];
-    const unsigned mask = a.masks[i + 8];
-    if (mask == 0) return;
-    __builtin_prefetch(s_.mesh.tet(ref_tet(s_.mesh.neighbor(t, __builtin_ctz(mask)))));
-  }
 
   bool owns(TetId t) const {
     const VertexId* v = s_.mesh.tet(t);
