@@ -6,9 +6,9 @@
 // threads' ranges, and facets that could not flip yet. A pass tests the masked facets of each
 // active tet; the first locally non-Delaunay facet that can flip makes the tet a candidate.
 // Candidates that touch a common tet are settled by a vote: each writes its id (its index in
-// the active list) as an atomic min into every tet it touches (the insertion's vote array,
-// free between rounds) and goes ahead only if it holds
-// all of them; losers are tested again next pass. Facets that are non-Delaunay but cannot
+// the active list) as an atomic min into every tet it touches (in the insertion's vote array,
+// which holds nothing between rounds) and goes ahead only if it holds all of them; losers are
+// tested again next pass. Facets that are non-Delaunay but cannot
 // flip are kept in s.suspects for the repair. No point moves during the passes: at the end,
 // every pending point whose tet was rewritten walks to the tet that now holds it.
 #include <algorithm>

@@ -1,9 +1,8 @@
 // output.cpp - see output.hpp.
 //
 // Invariant used by the in-place move: real tet t gets output number o(t) <= t (numbers follow
-// slot order, skipping ghosts and dead slots), and its four
-// neighbour words go to positions 4 o .. 4 o + 3 of the buffer, which lie below t's own record
-// (8 t .. 8 t + 7). Moving the tets in increasing slot order therefore only ever overwrites
+// slot order, skipping ghosts and dead slots), and its four neighbour words go to positions
+// 4 o .. 4 o + 3 of the buffer, which lie below t's own record (8 t .. 8 t + 7). Moving the tets in increasing slot order therefore only ever overwrites
 // records already moved.
 #include "phases/output.hpp"
 
@@ -56,7 +55,9 @@ void write_output(DelaunayState& s, Triangulation& tri) {
   auto real = [&](TetId t) { return !mesh.is_dead(t) && !mesh.is_ghost(t); };
   std::vector<std::size_t> base(chunks + 1, 0);
   parallel_tasks(s.rt, chunks, [&](int c) {
-    for (std::size_t t = begin_of(c); t < begin_of(c + 1); ++t) base[c + 1] += real(static_cast<TetId>(t));
+    std::size_t count = 0;  // local: the neighbouring base entries share a cache line
+    for (std::size_t t = begin_of(c); t < begin_of(c + 1); ++t) count += real(static_cast<TetId>(t));
+    base[c + 1] = count;
   });
   for (int c = 0; c < chunks; ++c) base[c + 1] += base[c];
   const std::size_t m = base[chunks];
