@@ -15,8 +15,8 @@ namespace dt3 {
 
 // Peak resident bytes of a triangulation, measured with `dt3 triangulate --stats -`
 // (peak_rss_bytes, uniform points, 2 threads), since the big arrays are reserved once from
-// the point count: 200K points 523 B/point, 1M 494 B/point, 2M 468 B/point (since the output
-// reuses the mesh buffer; 760-770 before). The constant is about 1.3x those, so the check
+// the point count: 200K points 506 B/point, 1M 447, 1.4M 440, 10M 399 (bench/RESULTS.md,
+// since the output reuses the mesh buffer; 760-770 before). The constant is about 1.3x those, so the check
 // refuses only what would really not fit. It is the one place to change when the footprint
 // shrinks.
 inline constexpr std::size_t kPeakBytesPerPoint = 680;
