@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 
 namespace dt3 {
 
@@ -47,6 +48,46 @@ std::vector<TetId> tet_of_each_vertex(const DelaunayState& s) {
   return vtet;
 }
 
+// Hull seeds: the vertex farthest from the bounding box's centre in each cell of a cube map
+// of directions (6 faces of g x g cells, g^2 about sqrt(n) / 1.5 and g <= 32: 4704 cells at
+// 1.4M points). They lie near the hull of the whole input, and they join the first batch.
+//
+// Why: a point outside the current hull can only be inserted together with its whole patch
+// of visible hull facets and the ring around it (insert.cpp), so while the hull is small
+// only a handful of such points go in per round and the hull lags behind the interior. On a
+// spherical shell (1.4M points) a third of the pending points were outside a hull of ~170
+// facets for a hundred rounds of ~5 hull insertions each. With the seeds the hull is nearly
+// the final one before the big batches start.
+std::vector<VertexId> hull_seeds(const DelaunayState& s, int g) {
+  const std::size_t nv = s.vertices();
+  double lo[3], hi[3];
+  for (int k = 0; k < 3; ++k) lo[k] = hi[k] = s.point(0)[k];
+  for (VertexId v = 1; v < nv; ++v)
+    for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], s.point(v)[k]), hi[k] = std::max(hi[k], s.point(v)[k]);
+  double c[3];
+  for (int k = 0; k < 3; ++k) c[k] = 0.5 * (lo[k] + hi[k]);
+  const std::size_t cells = 6 * std::size_t(g) * g;
+  std::vector<double> best(cells, -1.0);
+  std::vector<VertexId> who(cells, kGhostVertex);
+  for (VertexId v = 0; v < nv; ++v) {  // ties to the lowest id: the loop runs in id order
+    double d[3], a[3];
+    for (int k = 0; k < 3; ++k) d[k] = s.point(v)[k] - c[k], a[k] = std::fabs(d[k]);
+    const int m = a[0] >= a[1] ? (a[0] >= a[2] ? 0 : 2) : (a[1] >= a[2] ? 1 : 2);
+    if (a[m] == 0) continue;
+    auto cell_of = [&](double x) {
+      return std::min(g - 1, static_cast<int>((x / a[m] + 1) * 0.5 * g));
+    };
+    const std::size_t cell =
+        (2 * m + (d[m] < 0)) * std::size_t(g) * g + cell_of(d[(m + 1) % 3]) * g + cell_of(d[(m + 2) % 3]);
+    const double r = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+    if (r > best[cell]) best[cell] = r, who[cell] = v;
+  }
+  std::vector<VertexId> out;
+  for (VertexId v : who)
+    if (v != kGhostVertex) out.push_back(v);
+  return out;
+}
+
 }  // namespace
 
 void assign_levels(DelaunayState& s) {
@@ -59,6 +100,10 @@ void assign_levels(DelaunayState& s) {
     s.level[v] = static_cast<std::uint8_t>(std::min(z, top));
   });
   s.active_level = top;
+  if (top > 0) {
+    const int g = std::clamp(static_cast<int>(std::lround(std::sqrt(std::sqrt(double(nv)) / 1.5))), 1, 32);
+    for (VertexId v : hull_seeds(s, g)) s.level[v] = static_cast<std::uint8_t>(top);
+  }
   std::vector<VertexId> kept;
   for (VertexId v : s.pending)
     if (s.level[v] == top) kept.push_back(v);

@@ -1,5 +1,5 @@
-// pipeline.cpp - triangulate(): set-up, rounds of insertion and flipping, repair, the cavity
-// fallback for boundary points, output.
+// pipeline.cpp - triangulate(): set-up, the first batch by cavity insertion, rounds of
+// insertion and flipping, repair, the cavity fallback for boundary points, output.
 //
 // Invariants between phases: the mesh is valid (check_mesh) with every real tet positive.
 // After the rounds every pending point lies on the boundary of its tet; after the repair the
@@ -99,6 +99,16 @@ void rounds(DelaunayState& s, const Options& opt, Stats& st) {
   // run was no slower without it (the rounds left insert few points), so renumbering stops
   // at 3/4 of the expected final size (about 6.8 tets per point, ghosts included).
   const std::size_t late = s.vertices() * 51 / 10;
+  // With more than one batch, the first (a few thousand points, the hull seeds among them)
+  // goes in one by one into its cavity: the mesh is a single tetrahedron, so most of these
+  // points lie outside the hull, where a round inserts only a few (batches.cpp, hull_seeds).
+  // Measured at 1.4M points: 0.05 s for 7,454 points. Smaller inputs (one batch) go through
+  // the rounds alone.
+  if (s.active_level > 0) {
+    auto t0 = Clock::now();
+    st.first_batch = insert_remaining(s);
+    st.seconds_insert += since(t0);
+  }
   for (;;) {
     if (s.mesh.size() >= 65536 && 2 * s.mesh.size() >= 3 * sorted_at && s.mesh.size() < late) {
       auto tr = Clock::now();

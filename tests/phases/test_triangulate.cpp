@@ -93,6 +93,21 @@ TEST(Degenerate, GridCoplanarQuadsFlip44) {
             test::canonical_tets(test::cgal_delaunay(xyz.data(), xyz.size() / 3)));
 }
 
+// On a spherical shell most points lie outside the hull of the points inserted before them,
+// and a round inserts such a point only with its whole patch of hull facets: the hull lagged
+// behind the interior, and 100K points took 115 rounds (1.4M: 146 rounds, 17 s). Hull seeds
+// in the first batch, inserted by cavity, keep it up: 26 rounds.
+TEST(Batches, SphereShellHullSeedsKeepTheRoundsFew) {
+  std::vector<double> xyz = generate_points(Distribution::kSphere, test::scaled(100000), 7);
+  Triangulation tri = run(xyz);
+  EXPECT_GT(tri.stats.first_batch, 0u);
+  EXPECT_LT(tri.stats.rounds, 40u);
+  expect_verified(xyz, tri);
+  expect_neighbors_consistent(tri);
+  EXPECT_EQ(test::canonical_tets(tri.tets),
+            test::canonical_tets(test::cgal_delaunay(xyz.data(), xyz.size() / 3)));
+}
+
 TEST(Degenerate, PointsOnFourPlanes) {
   std::vector<double> xyz = generate_points(Distribution::kPlanes, 5000, 3);
   Triangulation tri = run(xyz);
