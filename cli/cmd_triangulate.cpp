@@ -16,6 +16,7 @@ namespace {
 struct TriangulateArgs {
   std::string points, mesh, stats;
   int threads = 0;
+  std::string kernel = "flip";
   bool check = false;
 };
 
@@ -51,6 +52,7 @@ int run(const TriangulateArgs& a) {
   Options opt;
   opt.threads = a.threads;
   opt.check = a.check;
+  opt.kernel = a.kernel == "cavity" ? Kernel::kCavity : Kernel::kFlip;
   Triangulation tri = triangulate(xyz.data(), xyz.size() / 3, opt);
   const Stats& st = tri.stats;
   if (!stem.empty())
@@ -78,6 +80,10 @@ Runner add_triangulate(CLI::App& app) {
                   "write MESH.node/.ele/.neigh (TetGen, 0-based); nothing is written without it");
   sub->add_option("-t,--threads", args->threads, "threads (0 = all cores)");
   sub->add_option("--stats", args->stats, "write statistics as JSON to FILE, or - for stdout");
+  sub->add_option("--kernel", args->kernel,
+                  "flip: the paper's rounds of splits and flips, then repair; cavity: "
+                  "Bowyer-Watson insertion in parallel ranges")
+      ->check(CLI::IsMember({"flip", "cavity"}));
   sub->add_flag("--check", args->check, "check the mesh invariants after every phase (slow)");
   return [args] { return run(*args); };
 }

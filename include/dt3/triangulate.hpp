@@ -20,9 +20,15 @@ enum class InsertionRule {
   kFirst,         // each tet inserts its first point in curve order (for experiments)
 };
 
+enum class Kernel {
+  kFlip,    // the paper's: rounds of 1-4 splits, parallel flips, star-splaying repair
+  kCavity,  // Bowyer-Watson insertion of each batch in parallel ranges of the curve order
+};
+
 struct Options {
   int threads = 0;                        // 0: all cores (omp_get_max_threads()); 1..1024
-  InsertionRule rule = InsertionRule::kCircumcenter;
+  Kernel kernel = Kernel::kFlip;
+  InsertionRule rule = InsertionRule::kCircumcenter;  // the flip kernel's pick per tet
   bool record_rounds = true;              // keep per-round counts in Stats::rounds
   bool check = false;                     // run the mesh invariant check after every phase
 };
@@ -52,6 +58,7 @@ struct Stats {
   std::size_t stars_rebuilt = 0;
   std::size_t degenerate_inserted = 0;            // points inserted by the cavity fallback
   std::size_t first_batch = 0;  // points of the first batch, inserted one by one into their cavity
+  std::size_t cavity_serial = 0;  // cavity kernel: points whose cavity crossed a range border
   std::size_t located_by_walk = 0;  // pending points relocated by a walk after a flip
   std::size_t located_by_scan = 0;  // ... and by a scan of all tets (the walk failed)
   std::size_t orient_static = 0, orient_semistatic = 0, orient_exact = 0;

@@ -15,6 +15,7 @@
 #include "mesh/tet_order.hpp"
 #include "parallel/memory.hpp"
 #include "phases/batches.hpp"
+#include "phases/cavity_parallel.hpp"
 #include "phases/conflict.hpp"
 #include "phases/memory_budget.hpp"
 #include "phases/output.hpp"
@@ -149,6 +150,34 @@ void rounds(DelaunayState& s, const Options& opt, Stats& st) {
   }
 }
 
+// The cavity kernel: every batch goes in whole (cavity_parallel.cpp), so the mesh is exactly
+// Delaunay after each one and nothing is left for flips or the repair.
+void cavity_batches(DelaunayState& s, const Options& opt, Stats& st) {
+  std::size_t sorted_at = 0;
+  const std::size_t late = s.vertices() * 51 / 10;
+  auto t0 = Clock::now();
+  st.first_batch = insert_remaining(s);
+  st.seconds_insert += since(t0);
+  for (;;) {
+    auto ta = Clock::now();
+    if (!activate_next_level(s)) break;
+    st.seconds_insert += since(ta);
+    auto ti = Clock::now();
+    if (s.mesh.size() >= 65536 && 2 * s.mesh.size() >= 3 * sorted_at && s.mesh.size() < late) {
+      reorder(s);
+      sorted_at = s.mesh.size();
+    }
+    RoundStats rs;
+    rs.inserted = s.pending.size();
+    st.cavity_serial += insert_batch_by_cavity(s);
+    st.seconds_insert += since(ti);
+    check(s, opt, "cavity batch");
+    ++st.rounds;
+    if (opt.record_rounds) st.per_round.push_back(rs);
+  }
+  std::fill(s.owner.begin(), s.owner.end(), -1);  // it held the cavity marks
+}
+
 }  // namespace
 
 Triangulation triangulate(const double* xyz, std::size_t n, const Options& opt) {
@@ -173,7 +202,10 @@ Triangulation triangulate(const double* xyz, std::size_t n, const Options& opt) 
   st.seconds_setup = since(t);
   check(s, opt, "set-up");
 
-  rounds(s, opt, st);
+  if (opt.kernel == Kernel::kCavity)
+    cavity_batches(s, opt, st);
+  else
+    rounds(s, opt, st);
   count_bad(s, st);
 
   t = Clock::now();

@@ -4,3 +4,4 @@ list(APPEND DT3_SOURCES phases/setup.cpp phases/insert.cpp phases/insert_hull.cp
 list(APPEND DT3_SOURCES phases/repair.cpp phases/repair_star.cpp phases/repair_splay.cpp
      phases/repair_patch.cpp)
 list(APPEND DT3_SOURCES phases/memory_budget.cpp phases/output.cpp)
+list(APPEND DT3_SOURCES phases/cavity_parallel.cpp)

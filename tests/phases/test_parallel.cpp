@@ -1,5 +1,5 @@
-// test_parallel.cpp - the parallel phases (insertion, flipping, repair, verifier) on several
-// thread counts; small enough to run under ThreadSanitizer (scripts/tsan.sh).
+// test_parallel.cpp - the parallel phases (insertion, flipping, repair, the cavity kernel,
+// verifier) on several thread counts; small enough to run under ThreadSanitizer (scripts/tsan.sh).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -26,22 +26,27 @@ std::vector<std::uint32_t> tet_set(const Triangulation& tri) {
   return out;
 }
 
+// Both kernels on 1-4 threads: every result verifies and all are the same set of tets.
 void check_threads(Distribution d, std::size_t n) {
   std::vector<double> xyz = generate_points(d, n, 21);
   std::vector<std::uint32_t> reference;
-  for (int threads : {1, 2, 3, 4}) {
-    Options opt;
-    opt.threads = threads;
-    Triangulation tri = triangulate(xyz.data(), xyz.size() / 3, opt);
-    VerifyOptions vo;
-    vo.threads = threads;
-    VerifyReport rep = verify_delaunay(xyz.data(), xyz.size() / 3, tri.tets.data(), tri.size(), vo);
-    ASSERT_TRUE(rep.ok) << distribution_name(d) << " threads " << threads << ": " << rep.summary();
-    if (reference.empty())
-      reference = tet_set(tri);
-    else
-      ASSERT_EQ(tet_set(tri), reference) << distribution_name(d) << " threads " << threads;
-  }
+  for (Kernel kernel : {Kernel::kFlip, Kernel::kCavity})
+    for (int threads : {1, 2, 3, 4}) {
+      const char* kname = kernel == Kernel::kFlip ? "flip" : "cavity";
+      Options opt;
+      opt.threads = threads;
+      opt.kernel = kernel;
+      Triangulation tri = triangulate(xyz.data(), xyz.size() / 3, opt);
+      VerifyOptions vo;
+      vo.threads = threads;
+      VerifyReport rep = verify_delaunay(xyz.data(), xyz.size() / 3, tri.tets.data(), tri.size(), vo);
+      ASSERT_TRUE(rep.ok) << distribution_name(d) << " " << kname << " threads " << threads << ": "
+                          << rep.summary();
+      if (reference.empty())
+        reference = tet_set(tri);
+      else
+        ASSERT_EQ(tet_set(tri), reference) << distribution_name(d) << " " << kname << " threads " << threads;
+    }
 }
 
 TEST(Parallel, UniformSameTetsForEveryThreadCount) {

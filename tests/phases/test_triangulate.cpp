@@ -68,6 +68,40 @@ INSTANTIATE_TEST_SUITE_P(
       return std::string(distribution_name(info.param.dist)) + "_" + std::to_string(info.param.n);
     });
 
+// The cavity kernel (Bowyer-Watson in parallel ranges) on the paper's five distributions:
+// verified, the neighbours consistent, the same tets as CGAL; with --check's invariants after
+// every batch on the grid, whose co-spherical and coplanar sets are where weak code dies.
+class CavityKernel : public ::testing::TestWithParam<Case> {};
+
+TEST_P(CavityKernel, VerifiesAndMatchesCgal) {
+  const Case c = GetParam();
+  // (a lattice needs a cube; the name keeps c.n)
+  const std::size_t n = c.dist == Distribution::kLattice ? c.n : test::scaled(c.n);
+  std::vector<double> xyz = generate_points(c.dist, n, 7);
+  Options opt;
+  opt.threads = 2;
+  opt.kernel = Kernel::kCavity;
+  opt.check = c.dist == Distribution::kGrid;
+  Triangulation tri = triangulate(xyz.data(), n, opt);
+  EXPECT_EQ(tri.stats.flips23 + tri.stats.flips32, 0u);
+  EXPECT_EQ(tri.stats.stars_rebuilt, 0u);  // each batch ends exactly Delaunay
+  expect_verified(xyz, tri);
+  expect_neighbors_consistent(tri);
+  EXPECT_EQ(test::canonical_tets(tri.tets), test::canonical_tets(run(xyz).tets));  // flip kernel
+  if (c.dist != Distribution::kDuplicates)  // (CGAL is given every copy)
+    EXPECT_EQ(test::canonical_tets(tri.tets), test::canonical_tets(test::cgal_delaunay(xyz.data(), n)));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Paper, CavityKernel,
+    ::testing::Values(Case{Distribution::kUniform, 100000}, Case{Distribution::kGaussian, 100000},
+                      Case{Distribution::kGrid, 100000}, Case{Distribution::kBall, 100000},
+                      Case{Distribution::kSphere, 100000}, Case{Distribution::kLattice, 27000},
+                      Case{Distribution::kPlanes, 20000}, Case{Distribution::kDuplicates, 50000}),
+    [](const auto& info) {
+      return std::string(distribution_name(info.param.dist)) + "_" + std::to_string(info.param.n);
+    });
+
 TEST(Degenerate, Lattice20AllCubesCospherical) {
   std::vector<double> xyz = generate_points(Distribution::kLattice, 8000, 1);
   Triangulation tri = run(xyz);
