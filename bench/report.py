@@ -44,7 +44,7 @@ def medians(rows):
             values = [float(r[field]) for r in runs if r.get(field) not in (None, "")]
             if values:
                 m[field] = statistics.median(values)
-        if key[2] == "dt3":
+        if key[2] in ("dt3", "dt3-flip"):
             m["shares"] = phase_shares(runs)
         out[key] = m
     return out

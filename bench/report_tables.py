@@ -1,8 +1,8 @@
 """The Markdown of bench/RESULTS.md (report.py computes the medians, this lays them out)."""
 from collections import Counter, defaultdict
 
-TOOL_ORDER = ["dt3", "cgal", "cgal-parallel", "tetgen", "gmsh", "scipy"]
-TOOL_NAMES = {"dt3": "dt3", "cgal": "CGAL sequential", "cgal-parallel": "CGAL parallel (TBB)",
+TOOL_ORDER = ["dt3", "dt3-flip", "cgal", "cgal-parallel", "tetgen", "gmsh", "scipy"]
+TOOL_NAMES = {"dt3": "dt3 (cavity kernel)", "dt3-flip": "dt3 flip kernel (the paper's)", "cgal": "CGAL sequential", "cgal-parallel": "CGAL parallel (TBB)",
               "tetgen": "TetGen 1.5", "gmsh": "Gmsh 4.8 (HXT)", "scipy": "scipy (Qhull)"}
 
 
@@ -105,12 +105,20 @@ def speedup_section(panels, fig):
     return text if any(s for _, s in panels) else text + "No size has both dt3 and CGAL.\n"
 
 
+def paper_kernel(med):
+    """The runs of the paper's algorithm (dt3's flip kernel), for the paper's Tables 1-4; dt3's
+    default runs when there are none (older CSVs, where dt3 had only that kernel)."""
+    flip = {k: m for k, m in med.items() if k[2] == "dt3-flip" and k[4] == "default"}
+    return flip or {k: m for k, m in med.items() if k[2] == "dt3" and k[4] == "default"}
+
+
 def phase_tables(med, paper_sizes):
-    dt3 = {k: m for k, m in med.items() if k[2] == "dt3" and k[4] == "default"}
+    dt3 = paper_kernel(med)
     measured = sorted({k[1] for k in dt3})
     sizes = [n for n in paper_sizes if n in measured]
-    text = ("## Tables 1-3: share of dt3's time per phase\n\nMedian share of `seconds_total` "
-            "(dt3's --stats); other = cavity insertion of degenerate points + output.\n\n")
+    text = ("## Tables 1-3: share of dt3's time per phase\n\nThe paper's algorithm (dt3's flip "
+            "kernel, `--kernel flip`). Median share of `seconds_total` (dt3's --stats); other = "
+            "cavity insertion of degenerate points + output.\n\n")
     if not sizes:
         sizes = measured[:3]
         if sizes:
@@ -130,7 +138,7 @@ def phase_tables(med, paper_sizes):
 
 
 def nondelaunay_table(med):
-    dt3 = {k: m for k, m in med.items() if k[2] == "dt3" and k[4] == "default"}
+    dt3 = paper_kernel(med)
     ns = sorted({k[1] for k in dt3})
     cells = defaultdict(dict)
     for (dist, n, _, threads, _), m in dt3.items():

@@ -26,8 +26,9 @@ COLUMNS = ["timestamp", "distribution", "n_requested", "n", "tool", "threads", "
            "seconds_flip", "seconds_repair", "seconds_degenerate", "seconds_output",
            "nondelaunay_points_after_flip", "degenerate_inserted", "note"]
 PHASES = ["setup", "insert", "flip", "repair", "degenerate", "output"]
-ALL_TOOLS = ["cgal", "dt3", "cgal-parallel", "tetgen", "gmsh", "scipy"]
-THREADED = {"dt3", "cgal-parallel", "gmsh"}
+ALL_TOOLS = ["cgal", "dt3", "dt3-flip", "cgal-parallel", "tetgen", "gmsh", "scipy"]
+THREADED = {"dt3", "dt3-flip", "cgal-parallel", "gmsh"}
+DT3_TOOLS = {"dt3": "cavity", "dt3-flip": "flip"}  # tool -> --kernel
 # glibc's huge-page malloc; CGAL's parallel mode allocates through tbbmalloc, which ignores the
 # glibc tunable and has its own switch, so that is set as well.
 HUGEPAGE_ENV = {"GLIBC_TUNABLES": "glibc.malloc.hugetlb=1", "TBB_MALLOC_USE_HUGE_PAGES": "1"}
@@ -95,9 +96,9 @@ class Tool:
                "tetgen": "bench/tetgen_triangulate", "gmsh": "bench/gmsh_triangulate"}
         here = os.path.dirname(os.path.abspath(__file__))
         t = str(self.threads)
-        if self.name == "dt3":
+        if self.name in DT3_TOOLS:
             return [os.path.join(build, "cli/dt3"), "triangulate", points, "-t", t, "--stats",
-                    stats_path]
+                    stats_path, "--kernel", DT3_TOOLS[self.name]]
         if self.name == "scipy":
             return ["/usr/bin/python3", os.path.join(here, "scipy_triangulate.py"), points]
         cmd = [os.path.join(build, exe[self.name]), points]
@@ -172,7 +173,7 @@ def dt3_fields(stats):
 
 
 def parse_result(tool, out, stats_path):
-    if tool.name == "dt3":
+    if tool.name in DT3_TOOLS:
         with open(stats_path) as f:
             return dt3_fields(json.load(f))
     lines = [s for s in out.splitlines() if s.startswith("{")]

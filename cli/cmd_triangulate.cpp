@@ -16,7 +16,7 @@ namespace {
 struct TriangulateArgs {
   std::string points, mesh, stats;
   int threads = 0;
-  std::string kernel = "flip";
+  std::string kernel = "cavity";
   bool check = false;
 };
 
@@ -81,8 +81,8 @@ Runner add_triangulate(CLI::App& app) {
   sub->add_option("-t,--threads", args->threads, "threads (0 = all cores)");
   sub->add_option("--stats", args->stats, "write statistics as JSON to FILE, or - for stdout");
   sub->add_option("--kernel", args->kernel,
-                  "flip: the paper's rounds of splits and flips, then repair; cavity: "
-                  "Bowyer-Watson insertion in parallel ranges")
+                  "cavity (default): Bowyer-Watson insertion in parallel ranges; flip: the "
+                  "paper's rounds of 1-4 splits and flips, then star-splaying repair")
       ->check(CLI::IsMember({"flip", "cavity"}));
   sub->add_flag("--check", args->check, "check the mesh invariants after every phase (slow)");
   return [args] { return run(*args); };

@@ -20,14 +20,16 @@ enum class InsertionRule {
   kFirst,         // each tet inserts its first point in curve order (for experiments)
 };
 
+// Both give the same tets (the perturbed Delaunay triangulation is unique).
 enum class Kernel {
+  kCavity,  // the default: each batch by Bowyer-Watson insertion in parallel ranges of the
+            // curve order (fastest; nothing to flip or repair)
   kFlip,    // the paper's: rounds of 1-4 splits, parallel flips, star-splaying repair
-  kCavity,  // Bowyer-Watson insertion of each batch in parallel ranges of the curve order
 };
 
 struct Options {
   int threads = 0;                        // 0: all cores (omp_get_max_threads()); 1..1024
-  Kernel kernel = Kernel::kFlip;
+  Kernel kernel = Kernel::kCavity;
   InsertionRule rule = InsertionRule::kCircumcenter;  // the flip kernel's pick per tet
   bool record_rounds = true;              // keep per-round counts in Stats::rounds
   bool check = false;                     // run the mesh invariant check after every phase

@@ -110,7 +110,7 @@ void assign_levels(DelaunayState& s) {
   s.pending.swap(kept);
 }
 
-bool activate_next_level(DelaunayState& s) {
+bool activate_next_level(DelaunayState& s, bool locate_points) {
   if (s.active_level == 0) return false;
   const int lv = --s.active_level;
   const std::size_t nv = s.vertices();
@@ -132,6 +132,7 @@ bool activate_next_level(DelaunayState& s) {
   parallel_for(s.rt, fresh.size(), [&](std::size_t i) {
     VertexId v = fresh[i];
     TetId t = start[i] != kNoVertexTet ? start[i] : first_known;
+    if (!locate_points) return void(s.loc[v] = t);
     bool boundary = false;
     s.loc[v] = locate(s, &t, 1, s.point(v), &boundary);
     s.nonstrict[v] = boundary;

@@ -13,7 +13,8 @@ void assign_levels(DelaunayState& s);
 
 // Adds the next level's vertices to the pending list (which stays sorted by id), each
 // located by a walk from a tet of the inserted vertex just before it in curve order.
-// Returns false when every level is in already.
-bool activate_next_level(DelaunayState& s);
+// Returns false when every level is in already. Without locate_points, loc is only that
+// starting tet, near the vertex but not holding it (the cavity kernel walks from there).
+bool activate_next_level(DelaunayState& s, bool locate_points = true);
 
 }  // namespace dt3

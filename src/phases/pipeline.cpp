@@ -160,7 +160,7 @@ void cavity_batches(DelaunayState& s, const Options& opt, Stats& st) {
   st.seconds_insert += since(t0);
   for (;;) {
     auto ta = Clock::now();
-    if (!activate_next_level(s)) break;
+    if (!activate_next_level(s, false)) break;
     st.seconds_insert += since(ta);
     auto ti = Clock::now();
     if (s.mesh.size() >= 65536 && 2 * s.mesh.size() >= 3 * sorted_at && s.mesh.size() < late) {

@@ -71,6 +71,7 @@ namespace {
 TEST(Parallel, InsertionRuleDoesNotChangeTheTets) {
   std::vector<double> xyz = generate_points(Distribution::kGrid, 8000, 5);
   Options a, b;
+  a.kernel = b.kernel = Kernel::kFlip;
   b.rule = InsertionRule::kFirst;
   Triangulation ta = triangulate(xyz.data(), xyz.size() / 3, a);
   Triangulation tb = triangulate(xyz.data(), xyz.size() / 3, b);

@@ -15,11 +15,14 @@
 namespace dt3 {
 namespace {
 
-Triangulation run(const std::vector<double>& xyz, int threads = 2) {
+Triangulation run(const std::vector<double>& xyz, int threads = 2, Kernel kernel = Kernel::kCavity) {
   Options opt;
   opt.threads = threads;
+  opt.kernel = kernel;
   return triangulate(xyz.data(), xyz.size() / 3, opt);
 }
+
+Triangulation run_flip(const std::vector<double>& xyz) { return run(xyz, 2, Kernel::kFlip); }
 
 void expect_verified(const std::vector<double>& xyz, const Triangulation& tri) {
   VerifyReport rep = verify_delaunay(xyz.data(), xyz.size() / 3, tri.tets.data(), tri.size());
@@ -49,7 +52,7 @@ TEST_P(Distributions, VerifiesAndMatchesCgal) {
   const Case c = GetParam();
   const std::size_t n = test::scaled(c.n);  // the name keeps c.n: it is fixed at discovery
   std::vector<double> xyz = generate_points(c.dist, n, 7);
-  Triangulation tri = run(xyz);
+  Triangulation tri = run_flip(xyz);  // the paper's kernel; CavityKernel below has the other
   expect_verified(xyz, tri);
   expect_neighbors_consistent(tri);
   // The perturbation is CGAL's, so the tets agree even on degenerate input (grid).
@@ -87,7 +90,7 @@ TEST_P(CavityKernel, VerifiesAndMatchesCgal) {
   EXPECT_EQ(tri.stats.stars_rebuilt, 0u);  // each batch ends exactly Delaunay
   expect_verified(xyz, tri);
   expect_neighbors_consistent(tri);
-  EXPECT_EQ(test::canonical_tets(tri.tets), test::canonical_tets(run(xyz).tets));  // flip kernel
+  EXPECT_EQ(test::canonical_tets(tri.tets), test::canonical_tets(run_flip(xyz).tets));
   if (c.dist != Distribution::kDuplicates)  // (CGAL is given every copy)
     EXPECT_EQ(test::canonical_tets(tri.tets), test::canonical_tets(test::cgal_delaunay(xyz.data(), n)));
 }
@@ -117,6 +120,7 @@ TEST(Degenerate, GridCoplanarQuadsFlip44) {
   std::vector<double> xyz = generate_points(Distribution::kGrid, test::scaled(40000), 1);
   Options opt;
   opt.threads = 2;
+  opt.kernel = Kernel::kFlip;
   opt.check = true;  // mesh invariants after every phase, so a bad 4-4 relink fails here
   Triangulation tri = triangulate(xyz.data(), xyz.size() / 3, opt);
   EXPECT_GT(tri.stats.flips44, 0u);
@@ -133,7 +137,7 @@ TEST(Degenerate, GridCoplanarQuadsFlip44) {
 // in the first batch, inserted by cavity, keep it up: 26 rounds.
 TEST(Batches, SphereShellHullSeedsKeepTheRoundsFew) {
   std::vector<double> xyz = generate_points(Distribution::kSphere, test::scaled(100000), 7);
-  Triangulation tri = run(xyz);
+  Triangulation tri = run_flip(xyz);
   EXPECT_GT(tri.stats.first_batch, 0u);
   EXPECT_LT(tri.stats.rounds, 40u);
   expect_verified(xyz, tri);
@@ -173,20 +177,24 @@ TEST(Degenerate, TenPercentDuplicatesMapToFirstOccurrence) {
 TEST(Determinism, SameTetsForOneTwoFourThreads) {
   std::vector<double> xyz = generate_points(Distribution::kGrid, test::scaled(30000), 11);
   auto one = test::canonical_tets(run(xyz, 1).tets);
-  EXPECT_EQ(one, test::canonical_tets(run(xyz, 2).tets));
-  EXPECT_EQ(one, test::canonical_tets(run(xyz, 4).tets));
+  for (Kernel k : {Kernel::kCavity, Kernel::kFlip}) {
+    EXPECT_EQ(one, test::canonical_tets(run(xyz, 2, k).tets));
+    EXPECT_EQ(one, test::canonical_tets(run(xyz, 4, k).tets));
+  }
 }
 
 TEST(Determinism, TwentyRunsWithTwoThreads) {
   std::vector<double> xyz = generate_points(Distribution::kUniform, 20000, 13);
-  auto first = run(xyz, 2).tets;
   const std::size_t runs = test::scaled(20);
-  for (std::size_t i = 0; i < runs; ++i) EXPECT_EQ(run(xyz, 2).tets, first) << "run " << i;
+  for (Kernel k : {Kernel::kCavity, Kernel::kFlip}) {  // the very same arrays, order included
+    auto first = run(xyz, 2, k).tets;
+    for (std::size_t i = 0; i < runs; ++i) EXPECT_EQ(run(xyz, 2, k).tets, first) << "run " << i;
+  }
 }
 
 TEST(Repair, NonFlippableFacetsOccurAndAreRepaired) {
   std::vector<double> xyz = generate_points(Distribution::kUniform, test::scaled(100000), 17);
-  Triangulation tri = run(xyz);
+  Triangulation tri = run_flip(xyz);
   EXPECT_GT(tri.stats.nondelaunay_facets_after_flip, 0u);
   EXPECT_GT(tri.stats.stars_rebuilt, 0u);
   expect_verified(xyz, tri);
