@@ -63,7 +63,7 @@ class CavityInserter {
     // start was owned when the batch began, so it is this thread's: still owned, or a slot
     // this thread killed (dead) and maybe reused
     if (t == kNoTet && start != kNoTet && !s_.mesh.is_dead(start) && owns(start)) t = walk(start, q);
-    if (t == kNoTet || !grow(t, v, q) || !have_slots()) return false;
+    if (t == kNoTet || !grow(t, q) || !have_slots()) return false;
     fill(v);
     return true;
   }
@@ -78,7 +78,7 @@ class CavityInserter {
 
  private:
   TetId walk(TetId t, const double* q) const;
-  bool grow(TetId start, VertexId v, const double* q);
+  bool grow(TetId start, const double* q);
   bool have_slots() const {
     const std::size_t extra = bnd_.size() > cav_.size() ? bnd_.size() - cav_.size() : 0;
     return free_.size() + (n_slots_ - next_) >= extra;
@@ -100,6 +100,40 @@ class CavityInserter {
   };
   std::vector<Slot> table_;
   std::uint32_t gen_ = 0;
+  // Open-addressing set of tet ids for big cavities (hull points far outside, mostly).
+  class TetSet {
+   public:
+    void clear(std::size_t expect) {
+      std::size_t cap = 64;
+      while (cap < 2 * expect) cap *= 2;
+      slot_.assign(cap, kNoTet);
+      n_ = 0;
+    }
+    bool has(TetId t) const {
+      for (std::size_t h = hash(t);; h = (h + 1) & (slot_.size() - 1)) {
+        if (slot_[h] == t) return true;
+        if (slot_[h] == kNoTet) return false;
+      }
+    }
+    void add(TetId t) {
+      if (2 * (n_ + 1) > slot_.size()) {
+        std::vector<TetId> old;
+        old.swap(slot_);
+        clear(old.size());
+        for (TetId u : old)
+          if (u != kNoTet) add(u);
+      }
+      std::size_t h = hash(t);
+      while (slot_[h] != kNoTet && slot_[h] != t) h = (h + 1) & (slot_.size() - 1);
+      n_ += slot_[h] == kNoTet;
+      slot_[h] = t;
+    }
+
+   private:
+    std::size_t hash(TetId t) const { return (t * 0x9E3779B1u) & (slot_.size() - 1); }
+    std::vector<TetId> slot_;
+    std::size_t n_ = 0;
+  } big_;
 
   DelaunayState& s_;
   Range range_;
@@ -139,18 +173,15 @@ TetId CavityInserter::walk(TetId t, const double* q) const {
 }
 
 // The tets in conflict with q, from start; false at the first one not owned. Membership is
-// a search of the list while it is short (it stays in L1; a per-tet mark array costs a cache
-// miss per test), then marks in s.owner tagged with v (unique to this insertion once it
-// succeeds, so they need no reset; a failed try clears its own).
-bool CavityInserter::grow(TetId start, VertexId v, const double* q) {
+// a search of the list while it is short (it stays in L1; a per-tet mark array would cost a
+// cache miss per test and 4 bytes per tet), then a hash set of the cavity's tets.
+bool CavityInserter::grow(TetId start, const double* q) {
   const TetMesh& m = s_.mesh;
-  auto& mark = s_.owner;
-  const auto tag = static_cast<std::int32_t>(v);
   cav_.assign(1, start);
   bnd_.clear();
-  bool marked = false;
+  bool hashed = false;
   auto member = [&](TetId u) {
-    if (marked) return mark[u] == tag;
+    if (hashed) return big_.has(u);
     for (TetId c : cav_)
       if (c == u) return true;
     return false;
@@ -164,17 +195,14 @@ bool CavityInserter::grow(TetId start, VertexId v, const double* q) {
         bnd_.push_back(make_ref(t, f));
         continue;
       }
-      if (!owns(u)) {
-        if (marked)  // v is tried again in the serial pass: leave no stale tags
-          for (TetId c : cav_) mark[c] = -1;
-        return false;
-      }
+      if (!owns(u)) return false;
       cav_.push_back(u);
-      if (marked) {
-        mark[u] = tag;
+      if (hashed) {
+        big_.add(u);
       } else if (cav_.size() > kShortCavity) {
-        for (TetId c : cav_) mark[c] = tag;
-        marked = true;
+        big_.clear(4 * cav_.size());
+        for (TetId c : cav_) big_.add(c);
+        hashed = true;
       }
     }
   }

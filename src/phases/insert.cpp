@@ -38,6 +38,7 @@ void DelaunayState::allocate(std::size_t k, std::vector<TetId>& out) {
     mesh.resize(first + extra);
     for (std::size_t i = 0; i < extra; ++i) out.push_back(static_cast<TetId>(first + i));
   }
+  if (!flip_scratch) return;
   grow_to(vote, mesh.size(), std::uint64_t{0});
   grow_to(owner, mesh.size(), std::int32_t{-1});
 }
@@ -45,8 +46,10 @@ void DelaunayState::allocate(std::size_t k, std::vector<TetId>& out) {
 TetId DelaunayState::grow(std::size_t k) {
   const std::size_t first = mesh.size();
   mesh.resize(first + k);
-  grow_to(vote, mesh.size(), std::uint64_t{0});
-  grow_to(owner, mesh.size(), std::int32_t{-1});
+  if (flip_scratch) {
+    grow_to(vote, mesh.size(), std::uint64_t{0});
+    grow_to(owner, mesh.size(), std::int32_t{-1});
+  }
   return static_cast<TetId>(first);
 }
 

@@ -2,13 +2,15 @@
 //
 // Invariant used by the in-place move: real tet t gets output number o(t) <= t (numbers follow
 // slot order, skipping ghosts and dead slots), and its four neighbour words go to positions
-// 4 o .. 4 o + 3 of the buffer, which lie below t's own record (8 t .. 8 t + 7). Moving the tets in increasing slot order therefore only ever overwrites
-// records already moved.
+// 4 o .. 4 o + 3 of the buffer, which lie below t's own record (8 t .. 8 t + 7). Moving the
+// tets in increasing slot order therefore only ever overwrites records already moved, and
+// the words between 4 o and 8 t are spent.
 #include "phases/output.hpp"
 
 #include <sys/mman.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstring>
 
 #include "mesh/tet_order.hpp"
@@ -48,50 +50,64 @@ void write_output(DelaunayState& s, Triangulation& tri) {
   release_scratch(s);
   TetMesh& mesh = s.mesh;
   const std::size_t slots = mesh.size();
-  // Output numbers in slot order without a per-tet scan array: each chunk counts its real
-  // tets, then numbers them from its chunk's offset.
-  const int chunks = slots < 65536 ? 1 : s.rt.threads;
-  auto begin_of = [&](int c) { return slots * static_cast<std::size_t>(c) / chunks; };
-  auto real = [&](TetId t) { return !mesh.is_dead(t) && !mesh.is_ghost(t); };
-  std::vector<std::size_t> base(chunks + 1, 0);
-  parallel_tasks(s.rt, chunks, [&](int c) {
-    std::size_t count = 0;  // local: the neighbouring base entries share a cache line
-    for (std::size_t t = begin_of(c); t < begin_of(c + 1); ++t) count += real(static_cast<TetId>(t));
-    base[c + 1] = count;
-  });
-  for (int c = 0; c < chunks; ++c) base[c + 1] += base[c];
-  const std::size_t m = base[chunks];
-  reserve_huge(tri.tets, 4 * m);
-  tri.tets.resize(4 * m);
-  // Pass 1: each real tet writes its input vertex ids to tri.tets, then its output number
-  // over its first vertex word (kNoTet for the others); it touches only its own record.
-  parallel_tasks(s.rt, chunks, [&](int c) {
-    std::size_t o = base[c];
-    for (std::size_t i = begin_of(c); i < begin_of(c + 1); ++i) {
+  // Pass 1: output numbers as ranks in slot order, from a bitmap of the real tets and a count
+  // per 64 slots (a number costs two reads; the records keep their vertices for pass 3).
+  const std::size_t words64 = (slots + 63) / 64;
+  std::vector<std::uint64_t> bits(words64, 0);
+  std::vector<std::uint32_t> before(words64 + 1, 0);
+  parallel_for(s.rt, words64, [&](std::size_t w) {
+    std::uint64_t b = 0;
+    for (std::size_t i = 64 * w; i < std::min(slots, 64 * w + 64); ++i) {
       const TetId t = static_cast<TetId>(i);
-      VertexId* v = mesh.tet(t);
-      if (!real(t)) {
-        v[0] = kNoTet;
-        continue;
-      }
-      for (int k = 0; k < 4; ++k) tri.tets[4 * o + k] = s.orig[v[k]];
-      v[0] = static_cast<VertexId>(o++);
+      b |= std::uint64_t{!mesh.is_dead(t) && !mesh.is_ghost(t)} << (i & 63);
     }
+    bits[w] = b;
   });
-  free_vector(s.orig);
-  // Pass 2: links become output neighbour numbers (kNoTet = -1 as int32 on the hull).
+  for (std::size_t w = 0; w < words64; ++w)
+    before[w + 1] = before[w] + static_cast<std::uint32_t>(__builtin_popcountll(bits[w]));
+  const std::size_t m = before[words64];
+  auto number = [&](TetId t) -> FacetRef {  // kNoTet (-1 as int32) for ghosts
+    const std::uint64_t b = bits[t >> 6], below = b & ((std::uint64_t{1} << (t & 63)) - 1);
+    return (b >> (t & 63) & 1) ? before[t >> 6] + static_cast<std::uint32_t>(__builtin_popcountll(below))
+                               : kNoTet;
+  };
+  // Pass 2: links become output neighbour numbers.
   parallel_for(s.rt, slots, [&](std::size_t i) {
     const TetId t = static_cast<TetId>(i);
-    if (mesh.vertex(t, 0) == kNoTet) return;
+    if (number(t) == kNoTet) return;
     FacetRef* nb = mesh.neighbors(t);
-    for (int k = 0; k < 4; ++k) nb[k] = mesh.vertex(ref_tet(nb[k]), 0);
+    for (int k = 0; k < 4; ++k) nb[k] = number(ref_tet(nb[k]));
   });
-  // Pass 3 (in slot order, see the invariant at the top): pack the neighbour words.
+  // Pass 3, in slot order (see the invariant at the top): the vertices go to tri.tets, grown
+  // chunk by chunk (so its pages are touched only as it fills), and the neighbour words are packed
+  // down in place. The records between the packed words and the current slot are spent:
+  // their pages go back to the kernel as it goes, so the output replaces the mesh page for
+  // page instead of adding tri.tets to it (1M points: peak 408 -> 357 MB).
   std::vector<std::int32_t> words = mesh.take_records();
-  for (std::size_t t = 0; t < slots; ++t) {
-    const auto o = static_cast<std::uint32_t>(words[8 * t]);
-    if (o != kNoTet) std::memmove(&words[4 * std::size_t{o}], &words[8 * t + 4], 16);
+  reserve_huge(tri.tets, 4 * m);
+  // Released in whole 2 MiB pages: the records sit on huge pages, and cutting one up costs a
+  // split (measured at 1M points: 0.41 s for the pass with 4 KiB steps, 0.05 s with 2 MiB).
+  const std::uintptr_t page = std::uintptr_t{2} << 20;
+  constexpr std::size_t kChunk = std::size_t{1} << 16;  // slots (2 MiB of records)
+  std::size_t o = 0;
+  std::uint32_t* out = nullptr;
+  for (std::size_t t0 = 0; t0 < slots; t0 += kChunk) {
+    const std::size_t t1 = std::min(slots, t0 + kChunk);
+    tri.tets.resize(4 * std::size_t{before[(t1 + 63) / 64]});  // this chunk's tets (in cache)
+    out = tri.tets.data();
+    std::int32_t* w = words.data();
+    for (std::size_t t = t0; t < t1; ++t) {
+      if (!(bits[t >> 6] >> (t & 63) & 1)) continue;
+      for (int k = 0; k < 4; ++k) out[4 * o + k] = s.orig[static_cast<VertexId>(w[8 * t + k])];
+      for (int k = 0; k < 4; ++k) w[4 * o + k] = w[8 * t + 4 + k];  // 4 o + 3 < 8 t + 4
+      ++o;
+    }
+    // spent: words [4 o, 8 t1)
+    const auto lo = (reinterpret_cast<std::uintptr_t>(w + 4 * o) + page - 1) & ~(page - 1);
+    const auto hi = reinterpret_cast<std::uintptr_t>(w + 8 * t1) & ~(page - 1);
+    if (hi > lo) madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_DONTNEED);
   }
+  free_vector(s.orig);
   words.resize(4 * m);
   release_tail(words, 4 * m);
   tri.neighbors = std::move(words);

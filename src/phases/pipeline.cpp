@@ -175,7 +175,6 @@ void cavity_batches(DelaunayState& s, const Options& opt, Stats& st) {
     ++st.rounds;
     if (opt.record_rounds) st.per_round.push_back(rs);
   }
-  std::fill(s.owner.begin(), s.owner.end(), -1);  // it held the cavity marks
 }
 
 }  // namespace
@@ -196,8 +195,11 @@ Triangulation triangulate(const double* xyz, std::size_t n, const Options& opt) 
   auto t = Clock::now();
   setup_phase(s, xyz, n, tri);
   assign_levels(s);
-  s.vote.assign(s.mesh.size(), 0);
-  s.owner.assign(s.mesh.size(), -1);
+  s.flip_scratch = opt.kernel == Kernel::kFlip;  // the cavity kernel keeps nothing per tet
+  if (s.flip_scratch) {
+    s.vote.assign(s.mesh.size(), 0);
+    s.owner.assign(s.mesh.size(), -1);
+  }
   st.duplicates = tri.duplicates;
   st.seconds_setup = since(t);
   check(s, opt, "set-up");
