@@ -38,7 +38,13 @@ namespace {
 
 constexpr TetId kNoTet = 0xFFFFFFFFu;
 constexpr std::size_t kMargin = 4096;
-constexpr std::size_t kShortCavity = 48;
+
+// kOtherTwo[f][g]: the two local vertices other than f and g (f != g).
+constexpr int kOtherTwo[4][4][2] = {
+    {{0, 0}, {2, 3}, {1, 3}, {1, 2}},
+    {{2, 3}, {0, 0}, {0, 3}, {0, 2}},
+    {{1, 3}, {0, 3}, {0, 0}, {0, 1}},
+    {{1, 2}, {0, 2}, {0, 1}, {0, 0}}};
 
 struct Range {
   VertexId lo, hi;
@@ -100,40 +106,6 @@ class CavityInserter {
   };
   std::vector<Slot> table_;
   std::uint32_t gen_ = 0;
-  // Open-addressing set of tet ids for big cavities (hull points far outside, mostly).
-  class TetSet {
-   public:
-    void clear(std::size_t expect) {
-      std::size_t cap = 64;
-      while (cap < 2 * expect) cap *= 2;
-      slot_.assign(cap, kNoTet);
-      n_ = 0;
-    }
-    bool has(TetId t) const {
-      for (std::size_t h = hash(t);; h = (h + 1) & (slot_.size() - 1)) {
-        if (slot_[h] == t) return true;
-        if (slot_[h] == kNoTet) return false;
-      }
-    }
-    void add(TetId t) {
-      if (2 * (n_ + 1) > slot_.size()) {
-        std::vector<TetId> old;
-        old.swap(slot_);
-        clear(old.size());
-        for (TetId u : old)
-          if (u != kNoTet) add(u);
-      }
-      std::size_t h = hash(t);
-      while (slot_[h] != kNoTet && slot_[h] != t) h = (h + 1) & (slot_.size() - 1);
-      n_ += slot_[h] == kNoTet;
-      slot_[h] = t;
-    }
-
-   private:
-    std::size_t hash(TetId t) const { return (t * 0x9E3779B1u) & (slot_.size() - 1); }
-    std::vector<TetId> slot_;
-    std::size_t n_ = 0;
-  } big_;
 
   DelaunayState& s_;
   Range range_;
@@ -173,37 +145,30 @@ TetId CavityInserter::walk(TetId t, const double* q) const {
 }
 
 // The tets in conflict with q, from start; false at the first one not owned. Membership is
-// a search of the list while it is short (it stays in L1; a per-tet mark array would cost a
-// cache miss per test and 4 bytes per tet), then a hash set of the cavity's tets.
+// a byte per tet (s.in_cavity; a search of the list cost a fifth of this function), set only
+// on owned tets, read only on tets next to owned ones, and cleared again by fill() or on
+// failure, so no two threads touch the same byte.
 bool CavityInserter::grow(TetId start, const double* q) {
   const TetMesh& m = s_.mesh;
+  std::uint8_t* in = s_.in_cavity.data();
   cav_.assign(1, start);
   bnd_.clear();
-  bool hashed = false;
-  auto member = [&](TetId u) {
-    if (hashed) return big_.has(u);
-    for (TetId c : cav_)
-      if (c == u) return true;
-    return false;
-  };
+  in[start] = 1;
   for (std::size_t i = 0; i < cav_.size(); ++i) {
     const TetId t = cav_[i];
     for (int f = 0; f < 4; ++f) {
       const TetId u = ref_tet(m.neighbor(t, f));
-      if (member(u)) continue;
+      if (in[u]) continue;
       if (!in_conflict(m, s_.pts.data(), s_.pred, u, q)) {
         bnd_.push_back(make_ref(t, f));
         continue;
       }
-      if (!owns(u)) return false;
-      cav_.push_back(u);
-      if (hashed) {
-        big_.add(u);
-      } else if (cav_.size() > kShortCavity) {
-        big_.clear(4 * cav_.size());
-        for (TetId c : cav_) big_.add(c);
-        hashed = true;
+      if (!owns(u)) {
+        for (TetId c : cav_) in[c] = 0;
+        return false;
       }
+      in[u] = 1;
+      cav_.push_back(u);
     }
   }
   return true;
@@ -264,14 +229,13 @@ void CavityInserter::fill(VertexId v) {
     m.link(make_ref(n, f), fresh[i].outer);
     for (int g = 0; g < 4; ++g) {
       if (g == f) continue;
-      VertexId e[2];  // facet g holds v and the boundary facet's edge opposite local vertex g
-      int c = 0;
-      for (int k = 0; k < 4; ++k)
-        if (k != g && k != f) e[c++] = w[k];
-      edges_.push_back({(std::uint64_t{std::min(e[0], e[1])} << 32) | std::max(e[0], e[1]), make_ref(n, g)});
+      // facet g holds v and the boundary facet's edge opposite local vertex g
+      const VertexId a = w[kOtherTwo[f][g][0]], b = w[kOtherTwo[f][g][1]];
+      edges_.push_back({(std::uint64_t{std::min(a, b)} << 32) | std::max(a, b), make_ref(n, g)});
     }
   }
   link_pairs(m);
+  for (TetId c : cav_) s_.in_cavity[c] = 0;
   for (std::size_t i = nb; i < cav_.size(); ++i) {
     m.kill(cav_[i]);
     free_.push_back(cav_[i]);
