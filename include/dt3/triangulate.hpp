@@ -1,11 +1,14 @@
 // dt3/triangulate.hpp - the exact 3D Delaunay triangulation of a point set, in parallel.
 //
-// dt3 inserts the points in rounds (every tetrahedron holding uninserted points splits 1-to-4 at
-// the one nearest its circumcenter), flips locally non-Delaunay facets after each round (2-3 and
-// 3-2, collisions settled by a min-id vote), and repairs the facets flipping cannot fix by star
-// splaying. Predicates are exact with symbolic perturbation (lexicographic order), so the
-// result is the unique perturbed Delaunay triangulation: the same set of tets for every thread
-// count and every run, and the same as CGAL's Delaunay_triangulation_3.
+// By default (Kernel::kCavity) dt3 inserts the points in batches along a space-filling curve,
+// each thread putting the points of its own range of the curve into their Bowyer-Watson
+// cavities. The paper's kernel (Kernel::kFlip) inserts in rounds (every tetrahedron holding
+// uninserted points splits 1-to-4 at the one nearest its circumcenter), flips locally
+// non-Delaunay facets after each round (2-3 and 3-2, collisions settled by a min-id vote), and
+// repairs the facets flipping cannot fix by star splaying. Predicates are exact with symbolic
+// perturbation (lexicographic order), so the result is the unique perturbed Delaunay
+// triangulation: the same set of tets for either kernel, every thread count and every run, and
+// the same as CGAL's Delaunay_triangulation_3.
 #pragma once
 
 #include <cstddef>
