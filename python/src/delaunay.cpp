@@ -73,7 +73,9 @@ py::array_t<double> as_queries(const py::object& obj) {
 
 }  // namespace
 
-Delaunay::Delaunay(const py::object& points, int threads, bool check) {
+Delaunay::Delaunay(const py::object& points, int threads, bool check, const std::string& kernel) {
+  if (kernel != "cavity" && kernel != "flip")
+    throw Error(ErrorCode::kUsage, "kernel must be 'cavity' or 'flip', got '" + kernel + "'");
   const py::array pts = private_points(points);
   const auto* xyz = static_cast<const double*>(pts.data());
   const auto n = static_cast<std::size_t>(pts.shape(0));
@@ -87,6 +89,7 @@ Delaunay::Delaunay(const py::object& points, int threads, bool check) {
     Options options;
     options.threads = threads;
     options.check = check;
+    options.kernel = kernel == "flip" ? Kernel::kFlip : Kernel::kCavity;
     tri = triangulate(xyz, n, options);
     MeshView view{xyz, n, tri.tets.data(), tri.neighbors.data(), tri.size()};
     v2s = python::vertex_to_simplex(view);  // the free function, not the accessor

@@ -19,7 +19,7 @@ class Delaunay {
   // points: any array-like of shape (n, 3) that NumPy casts to float64; copied once into the
   // object's own read-only buffer. Triangulates with the GIL released; throws dt3::Error (bad
   // input, degenerate input, bad options).
-  Delaunay(const py::object& points, int threads, bool check);
+  Delaunay(const py::object& points, int threads, bool check, const std::string& kernel);
 
   // Built once in the constructor (read-only arrays, the same object on every access).
   const py::array& points() const { return points_; }

@@ -76,7 +76,7 @@ void bind_errors(py::module_& m) {
   });
 }
 
-constexpr const char* kDelaunayDoc = R"doc(Delaunay(points, *, threads=0, check=False)
+constexpr const char* kDelaunayDoc = R"doc(Delaunay(points, *, threads=0, check=False, kernel="cavity")
 
 The exact 3D Delaunay triangulation of `points`, computed by dt3, with the attributes of
 scipy.spatial.Delaunay: points, simplices, neighbors, vertex_to_simplex, convex_hull, coplanar,
@@ -84,14 +84,17 @@ vertex_neighbor_vertices, transform, npoints, nsimplex, ndim, find_simplex(xi).
 
 points: array-like of shape (n, 3), converted to C-contiguous float64. threads: 0 for all
 cores, else 1..1024. check: run dt3's mesh invariant check after every phase (slow).
+kernel: "cavity" (Bowyer-Watson in parallel ranges, the fastest) or "flip" (the paper's rounds
+of splits and flips, then repair); both give the same tets.
 Simplices are positively oriented; duplicate points are left out and listed in `coplanar` as
 (point, simplex, representative vertex), and `vertex_map` gives every point's representative.
 Arrays are read-only. Raises dt3.InputError (a ValueError) for invalid or degenerate input.)doc";
 
 void bind_delaunay(py::module_& m) {
   py::class_<Delaunay>(m, "Delaunay", kDelaunayDoc)
-      .def(py::init<const py::object&, int, bool>(), py::arg("points"), py::kw_only(),
-           py::arg("threads") = 0, py::arg("check") = false)
+      .def(py::init<const py::object&, int, bool, const std::string&>(), py::arg("points"),
+           py::kw_only(), py::arg("threads") = 0, py::arg("check") = false,
+           py::arg("kernel") = "cavity")
       .def_property_readonly("points", &Delaunay::points, "(npoints, 3) float64: the input")
       .def_property_readonly("simplices", &Delaunay::simplices,
                              "(nsimplex, 4) intc: point indices, positively oriented")

@@ -100,3 +100,8 @@ def test_exception_classes():
     assert issubclass(dt3.InternalError, dt3.Error)
     assert issubclass(dt3.InternalError, RuntimeError)
     assert int(dt3.ErrorCode.DEGENERATE) == 6  # the CLI's exit status for the same failure
+
+
+def test_unknown_kernel():
+    raises(ValueError, dt3.ErrorCode.USAGE, r"kernel must be 'cavity' or 'flip', got 'bw'",
+           random_points(10, seed=4), kernel="bw")

@@ -18,6 +18,12 @@ def test_same_tets_as_scipy(pair):
     np.testing.assert_array_equal(canonical(ours.simplices), canonical(ref.simplices))
 
 
+def test_flip_kernel_gives_the_same_tets(pair):
+    points, ours, _ = pair
+    flip = dt3.Delaunay(points, kernel="flip")
+    np.testing.assert_array_equal(canonical(flip.simplices), canonical(ours.simplices))
+
+
 def test_shapes_and_dtypes(pair):
     points, ours, ref = pair
     n, m = len(points), ours.nsimplex
