@@ -112,6 +112,11 @@ class CavityInserter {
   const TetId* slots_;
   std::size_t n_slots_, next_ = 0;
   std::vector<TetId> free_, cav_, made_;
+  struct New {  // a new tet, read before any cavity slot is overwritten
+    VertexId vert[4];
+    FacetRef outer;
+  };
+  std::vector<New> fresh_;
   std::vector<FacetRef> bnd_;
   std::vector<std::pair<std::uint64_t, FacetRef>> edges_;
 };
@@ -204,11 +209,7 @@ void CavityInserter::fill(VertexId v) {
   const std::size_t nb = bnd_.size();
   made_.clear();
   for (std::size_t i = 0; i < nb; ++i) made_.push_back(i < cav_.size() ? cav_[i] : take_slot());
-  struct New {
-    VertexId vert[4];
-    FacetRef outer;
-  };
-  thread_local std::vector<New> fresh;
+  std::vector<New>& fresh = fresh_;
   fresh.resize(nb);
   for (std::size_t i = 0; i < nb; ++i) {  // read everything before any slot is overwritten
     const TetId t = ref_tet(bnd_[i]);
@@ -276,14 +277,9 @@ std::size_t insert_batch_by_cavity(DelaunayState& s) {
     for (std::size_t i = b[k]; i < b[k + 1]; ++i) done[i] = ins[k].insert(s.pending[i], start[i]);
   });
   std::vector<VertexId> rest;
-  std::vector<TetId> rest_start;
   for (std::size_t i = 0; i < np; ++i) {
-    if (done[i]) {
-      s.loc[s.pending[i]] = kInserted;
-    } else {
-      rest.push_back(s.pending[i]);
-      rest_start.push_back(start[i]);
-    }
+    if (done[i]) s.loc[s.pending[i]] = kInserted;
+    else rest.push_back(s.pending[i]);
   }
   for (const auto& in : ins) in.release(s.free_slots);
   const std::size_t serial = parts > 1 ? rest.size() : 0;
@@ -295,7 +291,7 @@ std::size_t insert_batch_by_cavity(DelaunayState& s) {
     std::vector<VertexId> left;
     for (std::size_t i = 0; i < rest.size(); ++i) {
       const TetId t = s.loc[rest[i]];
-      const TetId st = t < s.mesh.size() && !s.mesh.is_dead(t) ? t : rest_start[i];
+      const TetId st = t < s.mesh.size() && !s.mesh.is_dead(t) ? t : kNoTet;
       if (all.hint == kNoTet && st == kNoTet) all.hint = ins[0].hint;
       if (all.insert(rest[i], st)) s.loc[rest[i]] = kInserted;
       else left.push_back(rest[i]);
