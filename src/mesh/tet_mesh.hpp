@@ -94,6 +94,11 @@ class TetMesh {
   // place as its neighbour array instead of allocating a second mesh-sized one.
   std::vector<std::int32_t> take_records() { return std::move(data_); }
   std::size_t capacity() const { return data_.capacity() / 8; }
+  // The reserved, not yet constructed bytes of slots [size(), size() + k), or nullptr when
+  // they exceed the capacity: for faulting the pages in before resize() writes them.
+  void* spare_bytes(std::size_t k) {
+    return size() + k <= capacity() ? static_cast<void*>(data_.data() + data_.size()) : nullptr;
+  }
 
   // Every record as unsigned words, for tests that compare whole meshes.
   std::vector<std::uint32_t> records() const { return {tet(0), tet(0) + data_.size()}; }

@@ -25,6 +25,21 @@ inline void advise_huge_pages(const void* p, std::size_t bytes) {
   if (e > b) madvise(reinterpret_cast<void*>(b), e - b, MADV_HUGEPAGE);
 }
 
+// Faults in [p, p + bytes) now, as a write would (MADV_POPULATE_WRITE, Linux 5.14), so that
+// the kernel's page zeroing can run on several threads at once instead of inside one
+// thread's first write. Advice only: an older kernel refuses it and the first write faults.
+inline void populate_pages(void* p, std::size_t bytes) {
+#if defined(__linux__)
+  constexpr int kPopulateWrite = 23;  // MADV_POPULATE_WRITE, absent from older headers
+  constexpr std::uintptr_t kPage = 4096;
+  const auto a = reinterpret_cast<std::uintptr_t>(p);
+  const std::uintptr_t b = (a + kPage - 1) & ~(kPage - 1), e = (a + bytes) & ~(kPage - 1);
+  if (e > b) madvise(reinterpret_cast<void*>(b), e - b, kPopulateWrite);
+#else
+  (void)p, (void)bytes;
+#endif
+}
+
 // Makes room for n elements without touching it, on huge pages.
 template <class T, class A>
 void reserve_huge(std::vector<T, A>& v, std::size_t n) {

@@ -20,8 +20,8 @@
 //
 //        cavity (tets whose circumsphere holds v)        new tets: one per boundary facet
 //            b ------- c                                     b ------- c
-//           / \  t1   / \                                   / \       / \
-//          /   \     /   \           ------->              /   \  v  /   \
+//           / \  t1   / \                                   / \       / \  (in 2D)
+//          /   \     /   \           ------->              /   \  v  /   \ .
 //         a --- d ----- e                                 a --- d ----- e
 //   boundary facet (a,b,d) of t1 -> tet (a,b,d) + v; its neighbour across it is kept.
 #include "phases/cavity_parallel.hpp"
@@ -51,10 +51,32 @@ struct Range {
   bool has(VertexId v) const { return v == kGhostVertex || (v >= lo && v < hi); }
 };
 
+// Slots [lo, hi) of a batch's slot sequence: the dead slots it was given, then fresh ones
+// from `fresh` on (one contiguous block, so no list of them is ever built).
+struct SlotBlock {
+  const TetId* given;
+  std::size_t n_given;
+  TetId fresh;
+  std::size_t lo, hi;
+  TetId at(std::size_t j) const {
+    return j < n_given ? given[j] : fresh + static_cast<TetId>(j - n_given);
+  }
+};
+
+// The slot sequence for `need` new tets, cut into parts: first the dead slots on the free
+// list (handed over in `given`), then a fresh block at the end of the mesh.
+SlotBlock take_slots(DelaunayState& s, std::size_t need, std::vector<TetId>& given) {
+  const std::size_t n = std::min(need, s.free_slots.size());
+  given.assign(s.free_slots.end() - static_cast<std::ptrdiff_t>(n), s.free_slots.end());
+  s.free_slots.resize(s.free_slots.size() - n);
+  const TetId fresh = need > n ? s.grow(need - n) : static_cast<TetId>(s.mesh.size());
+  return {given.data(), n, fresh, 0, need};
+}
+
 class CavityInserter {
  public:
-  CavityInserter(DelaunayState& s, Range r, const TetId* slots, std::size_t n)
-      : s_(s), range_(r), slots_(slots), n_slots_(n) {}
+  CavityInserter(DelaunayState& s, Range r, SlotBlock slots)
+      : s_(s), range_(r), slots_(slots), next_(slots.lo) {}
 
   bool owns(TetId t) const {
     const VertexId* v = s_.mesh.tet(t);
@@ -77,48 +99,44 @@ class CavityInserter {
   // Slots not used: dead, for the serial pass and later batches.
   void release(std::vector<TetId>& out) const {
     out.insert(out.end(), free_.begin(), free_.end());
-    out.insert(out.end(), slots_ + next_, slots_ + n_slots_);
+    for (std::size_t j = next_; j < slots_.hi; ++j) out.push_back(slots_.at(j));
   }
 
   TetId hint = kNoTet;  // an owned live tet near the last insertion
+  std::size_t sorted = 0;  // cavities paired by link_by_sort
 
  private:
   TetId walk(TetId t, const double* q) const;
   bool grow(TetId start, const double* q);
-  bool have_slots() const {
-    const std::size_t extra = bnd_.size() > cav_.size() ? bnd_.size() - cav_.size() : 0;
-    return free_.size() + (n_slots_ - next_) >= extra;
-  }
+  // The new tets go into fresh slots (the cavity's are freed only after), so all nb are needed.
+  bool have_slots() const { return free_.size() + (slots_.hi - next_) >= bnd_.size(); }
   TetId take_slot() {
     if (!free_.empty()) {
       TetId t = free_.back();
       free_.pop_back();
       return t;
     }
-    return slots_[next_++];
+    return slots_.at(next_++);
   }
   void fill(VertexId v);
-  void link_pairs(TetMesh& m);
-  struct Slot {
-    std::uint64_t key;
-    FacetRef ref;
-    std::uint32_t gen;
-  };
-  std::vector<Slot> table_;
-  std::uint32_t gen_ = 0;
+  bool number(VertexId x);
+  std::uint8_t id_of(VertexId x) const;
+  void link_pair(FacetRef r, VertexId a, VertexId b);
+  void link_by_sort(std::size_t nb);
+
+  static constexpr std::size_t kIds = 128;  // local ids of boundary vertices, 1..kIds-1
+  std::vector<FacetRef> pairs_ = std::vector<FacetRef>(kIds * kIds, kNoFacet);
+  std::vector<VertexId> named_;
+  std::uint8_t ghost_id_ = 0;
+  std::size_t linked_ = 0;
+  std::vector<std::pair<std::uint64_t, FacetRef>> edges_;
 
   DelaunayState& s_;
   Range range_;
-  const TetId* slots_;
-  std::size_t n_slots_, next_ = 0;
+  SlotBlock slots_;
+  std::size_t next_;
   std::vector<TetId> free_, cav_, made_;
-  struct New {  // a new tet, read before any cavity slot is overwritten
-    VertexId vert[4];
-    FacetRef outer;
-  };
-  std::vector<New> fresh_;
   std::vector<FacetRef> bnd_;
-  std::vector<std::pair<std::uint64_t, FacetRef>> edges_;
 };
 
 // Visibility walk (as cavity.cpp's, with the same hashed choice among exits so it cannot
@@ -179,89 +197,130 @@ bool CavityInserter::grow(TetId start, const double* q) {
   return true;
 }
 
-// Each edge of the cavity's boundary is held by exactly two new facets: pairs them through a
-// small open-addressing table (a sort of the list cost more), rebuilt per insertion.
-void CavityInserter::link_pairs(TetMesh& m) {
-  std::size_t cap = 64;
-  while (cap < 2 * edges_.size()) cap *= 2;
-  if (table_.size() < cap) table_.resize(cap);
-  ++gen_;
-  std::size_t linked = 0;
-  for (const auto& [key, ref] : edges_) {
-    std::size_t h = (key * 0x9E3779B97F4A7C15ull) >> 40 & (cap - 1);
-    while (table_[h].gen == gen_ && table_[h].key != key) h = (h + 1) & (cap - 1);
-    if (table_[h].gen == gen_) {
-      m.link(table_[h].ref, ref);
-      table_[h].key = ~std::uint64_t{0};  // used up: a third facet on the edge would be a bug
-      ++linked;
-    } else {
-      table_[h] = {key, ref, gen_};
-    }
+// Boundary vertex x gets a small local id (its byte in s.vertex_mark, 0 = none; only the
+// owning thread ever writes a vertex's byte, as all of a cavity's vertices lie in its range;
+// the infinite vertex's id is kept per inserter). False when there are too many for the table.
+bool CavityInserter::number(VertexId x) {
+  std::uint8_t& id = x == kGhostVertex ? ghost_id_ : s_.vertex_mark[x];
+  if (id) return true;
+  if (named_.size() + 1 >= kIds) return false;
+  named_.push_back(x);
+  id = static_cast<std::uint8_t>(named_.size());
+  return true;
+}
+
+std::uint8_t CavityInserter::id_of(VertexId x) const {
+  return x == kGhostVertex ? ghost_id_ : s_.vertex_mark[x];
+}
+
+// Each edge of the cavity's boundary is held by exactly two new facets. They meet in a table
+// indexed by the edge's two local ids, which they leave empty again (a hash of the vertex
+// ids cost half of fill(); turning around each edge through the cavity cost more still).
+void CavityInserter::link_pair(FacetRef r, VertexId a, VertexId b) {
+  std::uint8_t i = id_of(a), j = id_of(b);
+  if (i > j) std::swap(i, j);
+  FacetRef& e = pairs_[std::size_t{i} * kIds + j];
+  if (e == kNoFacet) {
+    e = r;
+  } else {
+    s_.mesh.link(e, r);
+    e = kNoFacet;
+    ++linked_;
   }
-  if (2 * linked != edges_.size())
-    throw Error(ErrorCode::kInternal, "cavity kernel: the cavity boundary is not closed");
 }
 
 // One new tet per boundary facet (the cavity tet behind it with its far vertex replaced by
-// v), linked to the outer neighbour and, across the edges of the boundary, to each other.
+// v), linked to the outer neighbour and, across the edges of the boundary, to each other;
+// the cavity's slots are freed only afterwards, for the next insertions.
 void CavityInserter::fill(VertexId v) {
   TetMesh& m = s_.mesh;
   const std::size_t nb = bnd_.size();
-  made_.clear();
-  for (std::size_t i = 0; i < nb; ++i) made_.push_back(i < cav_.size() ? cav_[i] : take_slot());
-  std::vector<New>& fresh = fresh_;
-  fresh.resize(nb);
-  for (std::size_t i = 0; i < nb; ++i) {  // read everything before any slot is overwritten
+  bool small = true;
+  made_.resize(nb);
+  for (std::size_t i = 0; i < nb; ++i) {
     const TetId t = ref_tet(bnd_[i]);
     const int f = ref_facet(bnd_[i]);
-    for (int k = 0; k < 4; ++k) fresh[i].vert[k] = k == f ? v : m.vertex(t, k);
-    fresh[i].outer = m.neighbor(t, f);
+    // Cheap insurance against a cavity that is not star-shaped (a bug, never the input): a
+    // real tet the point cannot see would come out flat or inverted.
     const int g = m.ghost_slot(t);
     if ((g < 0 || g == f) &&
         orient_replaced(m, s_.pts.data(), s_.pred, t, f, s_.point(v)) != Sign::kPositive)
       throw Error(ErrorCode::kInternal, "cavity kernel: a new tet would not be positive");
+    const TetId n = take_slot();
+    const VertexId* w = m.tet(t);
+    for (int k = 0; k < 3; ++k) small = small && number(w[kFacetVertex[f][k]]);
+    m.set_tet(n, f == 0 ? v : w[0], f == 1 ? v : w[1], f == 2 ? v : w[2], f == 3 ? v : w[3]);
+    m.link(make_ref(n, f), m.neighbor(t, f));
+    made_[i] = n;
   }
-  edges_.clear();
-  for (std::size_t i = 0; i < nb; ++i) {
-    const TetId n = made_[i];
-    const int f = ref_facet(bnd_[i]);
-    const VertexId* w = fresh[i].vert;
-    m.set_tet(n, w[0], w[1], w[2], w[3]);
-    m.link(make_ref(n, f), fresh[i].outer);
-    for (int g = 0; g < 4; ++g) {
-      if (g == f) continue;
-      // facet g holds v and the boundary facet's edge opposite local vertex g
-      const VertexId a = w[kOtherTwo[f][g][0]], b = w[kOtherTwo[f][g][1]];
-      edges_.push_back({(std::uint64_t{std::min(a, b)} << 32) | std::max(a, b), make_ref(n, g)});
+  if (small) {
+    linked_ = 0;
+    for (std::size_t i = 0; i < nb; ++i) {
+      const int f = ref_facet(bnd_[i]);
+      const VertexId* w = m.tet(made_[i]);
+      for (int g = 0; g < 4; ++g)  // facet g holds v and the boundary edge opposite vertex g
+        if (g != f) link_pair(make_ref(made_[i], g), w[kOtherTwo[f][g][0]], w[kOtherTwo[f][g][1]]);
     }
+    if (2 * linked_ != 3 * nb)  // an unpaired facet would also be left in the table
+      throw Error(ErrorCode::kInternal, "cavity kernel: the cavity boundary is not closed");
+  } else {
+    link_by_sort(nb);
   }
-  link_pairs(m);
-  for (TetId c : cav_) s_.in_cavity[c] = 0;
-  for (std::size_t i = nb; i < cav_.size(); ++i) {
-    m.kill(cav_[i]);
-    free_.push_back(cav_[i]);
+  for (VertexId x : named_)
+    if (x != kGhostVertex) s_.vertex_mark[x] = 0;
+  named_.clear();
+  ghost_id_ = 0;
+  for (TetId c : cav_) {
+    s_.in_cavity[c] = 0;
+    m.kill(c);
+    free_.push_back(c);
   }
   hint = made_[0];
 }
 
+// The pairing for a boundary with more vertices than the table has ids (rare: large cavities
+// of co-spherical points): sort the facets by edge.
+void CavityInserter::link_by_sort(std::size_t nb) {
+  TetMesh& m = s_.mesh;
+  ++sorted;
+  edges_.clear();
+  for (std::size_t i = 0; i < nb; ++i) {
+    const int f = ref_facet(bnd_[i]);
+    const VertexId* w = m.tet(made_[i]);
+    for (int g = 0; g < 4; ++g) {
+      if (g == f) continue;
+      const VertexId a = w[kOtherTwo[f][g][0]], b = w[kOtherTwo[f][g][1]];
+      edges_.push_back({(std::uint64_t{std::min(a, b)} << 32) | std::max(a, b), make_ref(made_[i], g)});
+    }
+  }
+  std::sort(edges_.begin(), edges_.end());
+  for (std::size_t k = 0; k < edges_.size(); k += 2) {
+    if (k + 1 == edges_.size() || edges_[k].first != edges_[k + 1].first)
+      throw Error(ErrorCode::kInternal, "cavity kernel: the cavity boundary is not closed");
+    m.link(edges_[k].second, edges_[k + 1].second);
+  }
+}
+
 }  // namespace
 
-std::size_t insert_batch_by_cavity(DelaunayState& s) {
+CavityBatchStats insert_batch_by_cavity(DelaunayState& s) {
   const std::size_t np = s.pending.size();
-  if (np == 0) return 0;
+  if (np == 0) return {};
   const int parts = static_cast<int>(std::min<std::size_t>(s.rt.threads, np / 256 + 1));
   std::vector<std::size_t> b(parts + 1);
   for (int k = 0; k <= parts; ++k) b[k] = np * k / parts;
   // Each insertion adds about 6.75 tets net (the final count per point); 7 per point and a
   // margin per run (a run out of slots leaves its other points to the serial pass).
-  std::vector<TetId> slots;
-  s.allocate(7 * np + kMargin * std::size_t(parts), slots);
+  if (s.vertex_mark.size() * 3 < s.pts.size()) s.vertex_mark.assign(s.pts.size() / 3, 0);
+  std::vector<TetId> given;
+  const SlotBlock all_slots = take_slots(s, 7 * np + kMargin * std::size_t(parts), given);
   std::vector<CavityInserter> ins;
   ins.reserve(parts);
   for (int k = 0; k < parts; ++k) {
     Range r{k == 0 ? 0 : s.pending[b[k]], k + 1 == parts ? 0xFFFFFFF0u : s.pending[b[k + 1]]};
-    const std::size_t lo = 7 * b[k] + kMargin * k, hi = 7 * b[k + 1] + kMargin * (k + 1);
-    ins.emplace_back(s, r, slots.data() + lo, hi - lo);
+    SlotBlock part = all_slots;
+    part.lo = 7 * b[k] + kMargin * k, part.hi = 7 * b[k + 1] + kMargin * (k + 1);
+    ins.emplace_back(s, r, part);
   }
   // Each point's located tet, kept only if its run owns it; read before any thread writes,
   // since another run may rewrite a tet it does not own.
@@ -281,13 +340,14 @@ std::size_t insert_batch_by_cavity(DelaunayState& s) {
     if (done[i]) s.loc[s.pending[i]] = kInserted;
     else rest.push_back(s.pending[i]);
   }
-  for (const auto& in : ins) in.release(s.free_slots);
-  const std::size_t serial = parts > 1 ? rest.size() : 0;
+  CavityBatchStats out;
+  for (const auto& in : ins) in.release(s.free_slots), out.sorted += in.sorted;
+  out.serial = parts > 1 ? rest.size() : 0;
   if (parts > 1 && !rest.empty()) {
     // The points left go in one by one, one range holding everything, from the last
     // insertion of their own run (walks never leave the range now, so only slots can end it).
-    s.allocate(7 * rest.size() + kMargin, slots);
-    CavityInserter all(s, Range{0, 0xFFFFFFF0u}, slots.data(), slots.size());
+    std::vector<TetId> given_serial;
+    CavityInserter all(s, Range{0, 0xFFFFFFF0u}, take_slots(s, 7 * rest.size() + kMargin, given_serial));
     std::vector<VertexId> left;
     for (std::size_t i = 0; i < rest.size(); ++i) {
       const TetId t = s.loc[rest[i]];
@@ -297,11 +357,12 @@ std::size_t insert_batch_by_cavity(DelaunayState& s) {
       else left.push_back(rest[i]);
     }
     all.release(s.free_slots);
+    out.sorted += all.sorted;
     rest.swap(left);
   }
   s.pending.swap(rest);
   insert_remaining(s);  // whatever the slots did not cover (none, in practice)
-  return serial;
+  return out;
 }
 
 }  // namespace dt3

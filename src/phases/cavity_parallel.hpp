@@ -5,9 +5,13 @@
 
 namespace dt3 {
 
+struct CavityBatchStats {
+  std::size_t serial = 0;  // points whose cavity crossed a range's border: in one by one
+  std::size_t sorted = 0;  // cavities too big for the pairing table, paired by a sort
+};
+
 // Inserts every pending point (one batch, sorted by id, each with a located tet) into a mesh
-// that is exactly Delaunay, which it stays; pending is empty afterwards. Returns how many
-// points crossed a range's border and went in one by one (see cavity_parallel.cpp).
-std::size_t insert_batch_by_cavity(DelaunayState& s);
+// that is exactly Delaunay, which it stays; pending is empty afterwards.
+CavityBatchStats insert_batch_by_cavity(DelaunayState& s);
 
 }  // namespace dt3

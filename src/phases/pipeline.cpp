@@ -169,7 +169,9 @@ void cavity_batches(DelaunayState& s, const Options& opt, Stats& st) {
     }
     RoundStats rs;
     rs.inserted = s.pending.size();
-    st.cavity_serial += insert_batch_by_cavity(s);
+    const CavityBatchStats cb = insert_batch_by_cavity(s);
+    st.cavity_serial += cb.serial;
+    st.cavity_sorted += cb.sorted;
     st.seconds_insert += since(ti);
     check(s, opt, "cavity batch");
     ++st.rounds;

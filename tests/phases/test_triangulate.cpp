@@ -112,6 +112,39 @@ TEST(Degenerate, Lattice20AllCubesCospherical) {
   EXPECT_EQ(test::canonical_tets(tri.tets), test::canonical_tets(test::cgal_delaunay(xyz.data(), 8000)));
 }
 
+// The centre of a shell of 2550 exactly co-spherical lattice points (x^2+y^2+z^2 = 255^2) is in
+// conflict with every tet inside the shell, so its cavity's boundary has thousands of
+// vertices: more than the cavity kernel's pairing table has ids, which makes it pair the new
+// facets by a sort instead. (Points outside the shell make the input big enough for batches.)
+TEST(Degenerate, CavityKernelCentreOfACosphericalShell) {
+  std::vector<double> xyz;
+  const int r = 255;
+  for (int x = -r; x <= r; ++x)
+    for (int y = -r; y <= r; ++y) {
+      const int z2 = r * r - x * x - y * y;
+      const int z = z2 < 0 ? -1 : static_cast<int>(std::lround(std::sqrt(double(z2))));
+      if (z < 0 || z * z != z2) continue;
+      xyz.insert(xyz.end(), {double(x), double(y), double(z)});
+      if (z) xyz.insert(xyz.end(), {double(x), double(y), double(-z)});
+    }
+  ASSERT_EQ(xyz.size(), 3u * 2550);
+  std::uint64_t h = 3;
+  auto next = [&] {  // a fixed LCG: the same points on every platform
+    h = h * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<int>(h >> 33) % 2001 - 1000;
+  };
+  while (xyz.size() < 3 * 8000) {
+    const int p[3] = {next(), next(), next()};
+    if (p[0] * p[0] + p[1] * p[1] + p[2] * p[2] > 300 * 300) xyz.insert(xyz.end(), {double(p[0]), double(p[1]), double(p[2])});
+  }
+  xyz.insert(xyz.end(), {0.0, 0.0, 0.0});
+  Triangulation tri = run(xyz);
+  EXPECT_GT(tri.stats.cavity_sorted, 0u);
+  expect_verified(xyz, tri);
+  expect_neighbors_consistent(tri);
+  EXPECT_EQ(test::canonical_tets(tri.tets), test::canonical_tets(test::cgal_delaunay(xyz.data(), xyz.size() / 3)));
+}
+
 // Grid points hold many exactly coplanar quadruples. Before the 4-4 flip, a facet whose 2-3
 // would make a flat tet stayed stuck, later rounds inserted into the stuck regions, and 18.5%
 // of 1M grid points (6.7% of 100K) were left non-Delaunay for the repair (which then took two
