@@ -27,6 +27,7 @@
 #include "phases/cavity_parallel.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <utility>
 
 #include "dt3/error.hpp"
@@ -46,9 +47,23 @@ constexpr int kOtherTwo[4][4][2] = {
     {{1, 3}, {0, 3}, {0, 0}, {0, 1}},
     {{1, 2}, {0, 2}, {0, 1}, {0, 0}}};
 
+// A thread's share of the vertices (the infinite vertex is in every share): a run of ids.
 struct Range {
   VertexId lo, hi;
   bool has(VertexId v) const { return v == kGhostVertex || (v >= lo && v < hi); }
+};
+
+// ... or a slab lo <= x[axis] < hi, for the second pass over the points a run's border
+// stopped: they lie along that border, and slabs across it cut it into pieces.
+struct Slab {
+  const double* pts;
+  int axis;
+  double lo, hi;
+  bool has(VertexId v) const {
+    if (v == kGhostVertex) return true;
+    const double x = pts[3 * std::size_t{v} + axis];
+    return x >= lo && x < hi;
+  }
 };
 
 // Slots [lo, hi) of a batch's slot sequence: the dead slots it was given, then fresh ones
@@ -73,9 +88,10 @@ SlotBlock take_slots(DelaunayState& s, std::size_t need, std::vector<TetId>& giv
   return {given.data(), n, fresh, 0, need};
 }
 
+template <class Share>
 class CavityInserter {
  public:
-  CavityInserter(DelaunayState& s, Range r, SlotBlock slots)
+  CavityInserter(DelaunayState& s, Share r, SlotBlock slots)
       : s_(s), range_(r), slots_(slots), next_(slots.lo) {}
 
   bool owns(TetId t) const {
@@ -132,7 +148,7 @@ class CavityInserter {
   std::vector<std::pair<std::uint64_t, FacetRef>> edges_;
 
   DelaunayState& s_;
-  Range range_;
+  Share range_;
   SlotBlock slots_;
   std::size_t next_;
   std::vector<TetId> free_, cav_, made_;
@@ -141,7 +157,8 @@ class CavityInserter {
 
 // Visibility walk (as cavity.cpp's, with the same hashed choice among exits so it cannot
 // cycle), stopping with kNoTet at the first tet it does not own. t must be owned.
-TetId CavityInserter::walk(TetId t, const double* q) const {
+template <class Share>
+TetId CavityInserter<Share>::walk(TetId t, const double* q) const {
   const TetMesh& m = s_.mesh;
   const double* pts = s_.pts.data();
   std::uint64_t h = 0x9E3779B97F4A7C15ull ^ t;
@@ -171,7 +188,8 @@ TetId CavityInserter::walk(TetId t, const double* q) const {
 // a byte per tet (s.in_cavity; a search of the list cost a fifth of this function), set only
 // on owned tets, read only on tets next to owned ones, and cleared again by fill() or on
 // failure, so no two threads touch the same byte.
-bool CavityInserter::grow(TetId start, const double* q) {
+template <class Share>
+bool CavityInserter<Share>::grow(TetId start, const double* q) {
   const TetMesh& m = s_.mesh;
   std::uint8_t* in = s_.in_cavity.data();
   cav_.assign(1, start);
@@ -200,7 +218,8 @@ bool CavityInserter::grow(TetId start, const double* q) {
 // Boundary vertex x gets a small local id (its byte in s.vertex_mark, 0 = none; only the
 // owning thread ever writes a vertex's byte, as all of a cavity's vertices lie in its range;
 // the infinite vertex's id is kept per inserter). False when there are too many for the table.
-bool CavityInserter::number(VertexId x) {
+template <class Share>
+bool CavityInserter<Share>::number(VertexId x) {
   std::uint8_t& id = x == kGhostVertex ? ghost_id_ : s_.vertex_mark[x];
   if (id) return true;
   if (named_.size() + 1 >= kIds) return false;
@@ -209,14 +228,16 @@ bool CavityInserter::number(VertexId x) {
   return true;
 }
 
-std::uint8_t CavityInserter::id_of(VertexId x) const {
+template <class Share>
+std::uint8_t CavityInserter<Share>::id_of(VertexId x) const {
   return x == kGhostVertex ? ghost_id_ : s_.vertex_mark[x];
 }
 
 // Each edge of the cavity's boundary is held by exactly two new facets. They meet in a table
 // indexed by the edge's two local ids, which they leave empty again (a hash of the vertex
 // ids cost half of fill(); turning around each edge through the cavity cost more still).
-void CavityInserter::link_pair(FacetRef r, VertexId a, VertexId b) {
+template <class Share>
+void CavityInserter<Share>::link_pair(FacetRef r, VertexId a, VertexId b) {
   std::uint8_t i = id_of(a), j = id_of(b);
   if (i > j) std::swap(i, j);
   FacetRef& e = pairs_[std::size_t{i} * kIds + j];
@@ -232,7 +253,8 @@ void CavityInserter::link_pair(FacetRef r, VertexId a, VertexId b) {
 // One new tet per boundary facet (the cavity tet behind it with its far vertex replaced by
 // v), linked to the outer neighbour and, across the edges of the boundary, to each other;
 // the cavity's slots are freed only afterwards, for the next insertions.
-void CavityInserter::fill(VertexId v) {
+template <class Share>
+void CavityInserter<Share>::fill(VertexId v) {
   TetMesh& m = s_.mesh;
   const std::size_t nb = bnd_.size();
   bool small = true;
@@ -280,7 +302,8 @@ void CavityInserter::fill(VertexId v) {
 
 // The pairing for a boundary with more vertices than the table has ids (rare: large cavities
 // of co-spherical points): sort the facets by edge.
-void CavityInserter::link_by_sort(std::size_t nb) {
+template <class Share>
+void CavityInserter<Share>::link_by_sort(std::size_t nb) {
   TetMesh& m = s_.mesh;
   ++sorted;
   edges_.clear();
@@ -301,6 +324,63 @@ void CavityInserter::link_by_sort(std::size_t nb) {
   }
 }
 
+// The second pass: the points a run's border stopped lie along that border. Slabs across
+// it (cut at quantiles of the points' coordinate along their widest axis) insert most of them
+// in parallel; only those near where a slab border crosses a run border are left (returned,
+// in id order). near[j]: a tet near rest[j] (its run's last insertion when it was stopped).
+std::vector<VertexId> slab_pass(DelaunayState& s, int parts, const std::vector<VertexId>& rest,
+                                std::vector<TetId>& near, CavityBatchStats& out) {
+  const std::size_t m = rest.size();
+  double lo[3], hi[3];
+  for (int a = 0; a < 3; ++a) lo[a] = hi[a] = s.point(rest[0])[a];
+  for (VertexId v : rest)
+    for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], s.point(v)[a]), hi[a] = std::max(hi[a], s.point(v)[a]);
+  int axis = 0;
+  for (int a = 1; a < 3; ++a)
+    if (hi[a] - lo[a] > hi[axis] - lo[axis]) axis = a;
+  std::vector<double> x(m), cut(parts + 1);
+  for (std::size_t j = 0; j < m; ++j) x[j] = s.point(rest[j])[axis];
+  cut[0] = -std::numeric_limits<double>::infinity(), cut[parts] = std::numeric_limits<double>::infinity();
+  for (int k = 1; k < parts; ++k) {
+    std::nth_element(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(m * k / parts), x.end());
+    cut[k] = x[m * k / parts];
+  }
+  std::vector<std::vector<std::size_t>> mine(parts);
+  for (std::size_t j = 0; j < m; ++j) {
+    const double c = s.point(rest[j])[axis];
+    mine[std::upper_bound(cut.begin() + 1, cut.end() - 1, c) - cut.begin() - 1].push_back(j);
+  }
+  std::vector<TetId> given;
+  std::vector<std::size_t> first(parts + 1, 0);
+  for (int k = 0; k < parts; ++k) first[k + 1] = first[k] + 7 * mine[k].size() + kMargin;
+  const SlotBlock all_slots = take_slots(s, first[parts], given);
+  std::vector<CavityInserter<Slab>> ins;
+  ins.reserve(parts);
+  for (int k = 0; k < parts; ++k) {
+    SlotBlock part = all_slots;
+    part.lo = first[k], part.hi = first[k + 1];
+    ins.emplace_back(s, Slab{s.pts.data(), axis, cut[k], cut[k + 1]}, part);
+  }
+  // The start tets are checked before any thread writes, as in the first pass.
+  parallel_tasks(s.rt, parts, [&](int k) {
+    for (std::size_t j : mine[k]) {
+      const TetId t = near[j];
+      if (!(t < s.mesh.size() && !s.mesh.is_dead(t) && ins[k].owns(t))) near[j] = kNoTet;
+    }
+  });
+  std::vector<std::uint8_t> done(m, 0);
+  parallel_tasks(s.rt, parts, [&](int k) {
+    for (std::size_t j : mine[k]) done[j] = ins[k].insert(rest[j], near[j]);
+  });
+  for (const auto& in : ins) in.release(s.free_slots), out.sorted += in.sorted;
+  std::vector<VertexId> left;
+  for (std::size_t j = 0; j < m; ++j) {
+    if (done[j]) s.loc[rest[j]] = kInserted;
+    else left.push_back(rest[j]);
+  }
+  return left;
+}
+
 }  // namespace
 
 CavityBatchStats insert_batch_by_cavity(DelaunayState& s) {
@@ -314,7 +394,7 @@ CavityBatchStats insert_batch_by_cavity(DelaunayState& s) {
   if (s.vertex_mark.size() * 3 < s.pts.size()) s.vertex_mark.assign(s.pts.size() / 3, 0);
   std::vector<TetId> given;
   const SlotBlock all_slots = take_slots(s, 7 * np + kMargin * std::size_t(parts), given);
-  std::vector<CavityInserter> ins;
+  std::vector<CavityInserter<Range>> ins;
   ins.reserve(parts);
   for (int k = 0; k < parts; ++k) {
     Range r{k == 0 ? 0 : s.pending[b[k]], k + 1 == parts ? 0xFFFFFFF0u : s.pending[b[k + 1]]};
@@ -333,21 +413,29 @@ CavityBatchStats insert_batch_by_cavity(DelaunayState& s) {
   });
   std::vector<std::uint8_t> done(np, 0);
   parallel_tasks(s.rt, parts, [&](int k) {
-    for (std::size_t i = b[k]; i < b[k + 1]; ++i) done[i] = ins[k].insert(s.pending[i], start[i]);
+    for (std::size_t i = b[k]; i < b[k + 1]; ++i) {
+      done[i] = ins[k].insert(s.pending[i], start[i]);
+      if (!done[i]) start[i] = ins[k].hint;  // a tet near it, for the second pass
+    }
   });
   std::vector<VertexId> rest;
+  std::vector<TetId> near;
   for (std::size_t i = 0; i < np; ++i) {
     if (done[i]) s.loc[s.pending[i]] = kInserted;
-    else rest.push_back(s.pending[i]);
+    else rest.push_back(s.pending[i]), near.push_back(start[i]);
   }
   CavityBatchStats out;
   for (const auto& in : ins) in.release(s.free_slots), out.sorted += in.sorted;
+  if (parts > 1 && rest.size() >= 64 * std::size_t(parts)) {
+    out.slab = rest.size();
+    rest = slab_pass(s, parts, rest, near, out);
+  }
   out.serial = parts > 1 ? rest.size() : 0;
   if (parts > 1 && !rest.empty()) {
     // The points left go in one by one, one range holding everything, from the last
     // insertion of their own run (walks never leave the range now, so only slots can end it).
     std::vector<TetId> given_serial;
-    CavityInserter all(s, Range{0, 0xFFFFFFF0u}, take_slots(s, 7 * rest.size() + kMargin, given_serial));
+    CavityInserter<Range> all(s, Range{0, 0xFFFFFFF0u}, take_slots(s, 7 * rest.size() + kMargin, given_serial));
     std::vector<VertexId> left;
     for (std::size_t i = 0; i < rest.size(); ++i) {
       const TetId t = s.loc[rest[i]];

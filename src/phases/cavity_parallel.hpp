@@ -6,7 +6,8 @@
 namespace dt3 {
 
 struct CavityBatchStats {
-  std::size_t serial = 0;  // points whose cavity crossed a range's border: in one by one
+  std::size_t slab = 0;    // points whose cavity crossed a range's border: the second pass
+  std::size_t serial = 0;  // ... and then a slab's border too: in one by one
   std::size_t sorted = 0;  // cavities too big for the pairing table, paired by a sort
 };
 

@@ -170,6 +170,7 @@ void cavity_batches(DelaunayState& s, const Options& opt, Stats& st) {
     RoundStats rs;
     rs.inserted = s.pending.size();
     const CavityBatchStats cb = insert_batch_by_cavity(s);
+    st.cavity_slab += cb.slab;
     st.cavity_serial += cb.serial;
     st.cavity_sorted += cb.sorted;
     st.seconds_insert += since(ti);

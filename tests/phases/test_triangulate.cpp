@@ -88,6 +88,10 @@ TEST_P(CavityKernel, VerifiesAndMatchesCgal) {
   Triangulation tri = triangulate(xyz.data(), n, opt);
   EXPECT_EQ(tri.stats.flips23 + tri.stats.flips32, 0u);
   EXPECT_EQ(tri.stats.stars_rebuilt, 0u);  // each batch ends exactly Delaunay
+  if (c.dist == Distribution::kUniform) {  // the second, slab pass ran and took most points
+    EXPECT_GT(tri.stats.cavity_slab, 0u);
+    EXPECT_LT(tri.stats.cavity_serial, tri.stats.cavity_slab / 2);
+  }
   expect_verified(xyz, tri);
   expect_neighbors_consistent(tri);
   EXPECT_EQ(test::canonical_tets(tri.tets), test::canonical_tets(run_flip(xyz).tets));
