@@ -3,6 +3,8 @@
 
 #include <algorithm>
 
+#include "parallel/memory.hpp"
+
 namespace dt3 {
 
 void radix_sort(const Runtime& rt, std::vector<KeyedIndex>& items, int key_bits) {
@@ -10,7 +12,9 @@ void radix_sort(const Runtime& rt, std::vector<KeyedIndex>& items, int key_bits)
   const std::size_t n = items.size();
   if (n < 2) return;
   const int chunks = (n < 65536 || rt.threads <= 1) ? 1 : rt.threads;
-  std::vector<KeyedIndex> other(n);
+  std::vector<KeyedIndex> other;
+  reserve_huge(other, n);  // fresh 4 KiB pages cost several times the sort itself
+  other.resize(n);
   std::vector<std::size_t> offset(std::size_t(chunks) * kBuckets);
   auto begin_of = [&](int c) { return n * std::size_t(c) / std::size_t(chunks); };
   for (int shift = 0; shift < key_bits; shift += kDigit) {

@@ -58,7 +58,9 @@ void sort_and_merge(DelaunayState& s, const double* xyz, std::size_t n, Triangul
   s.pred = Predicates(lo, hi);
   double scale[3];
   for (int k = 0; k < 3; ++k) scale[k] = hi[k] > lo[k] ? 2097151.0 / (hi[k] - lo[k]) : 0.0;
-  std::vector<KeyedIndex> keyed(n);
+  std::vector<KeyedIndex> keyed;
+  reserve_huge(keyed, n);
+  keyed.resize(n);
   parallel_for(s.rt, n, [&](std::size_t i) {
     std::uint64_t key = 0;
     for (int k = 0; k < 3; ++k) {
@@ -77,9 +79,10 @@ void sort_and_merge(DelaunayState& s, const double* xyz, std::size_t n, Triangul
     for (j = i + 1; j < n && keyed[j].key == keyed[i].key;) ++j;
     if (j - i > 1) std::stable_sort(keyed.begin() + i, keyed.begin() + j, by_point);
   }
+  reserve_huge(tri.vertex_map, n);
   tri.vertex_map.resize(n);
   s.orig.clear();
-  s.orig.reserve(n);
+  reserve_huge(s.orig, n);
   for (std::size_t i = 0; i < n; ++i) {
     const double* p = xyz + 3 * std::size_t{keyed[i].index};
     bool same = !s.orig.empty() && keyed[i].key == keyed[i - 1].key &&
@@ -175,6 +178,7 @@ void build_first_mesh(DelaunayState& s, const VertexId v[4]) {
 
 void locate_all(DelaunayState& s, const VertexId first[4]) {
   const std::size_t nv = s.vertices();
+  reserve_huge(s.loc, nv);
   s.loc.assign(nv, 0);
   s.nonstrict.assign(nv, 0);
   for (int i = 0; i < 4; ++i) s.loc[first[i]] = kInserted;
@@ -193,6 +197,7 @@ void locate_all(DelaunayState& s, const VertexId first[4]) {
     s.nonstrict[v] = boundary;
   });
   s.pending.clear();
+  reserve_huge(s.pending, nv);
   for (VertexId v = 0; v < nv; ++v)
     if (s.loc[v] != kInserted) s.pending.push_back(v);
 }
