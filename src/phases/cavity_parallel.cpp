@@ -10,13 +10,16 @@
 // order, cut into one run per thread, and thread k owns a tet when all its vertices lie in
 // [lo_k, hi_k) (the infinite vertex counts as in every range). A thread inserts a point only
 // if every tet in conflict with it is owned; it reads only owned tets and tets that share a
-// facet with one (at least three vertices in its range), and it writes only owned tets, the
-// new ones (all owned) and the back links of the cavity's outer neighbours. No tet has three
-// vertices in two ranges, so no two threads touch a common tet. Conflicts never reach past an
-// owned region unseen: the conflict region of a point is connected, so a thread that meets a
-// conflicting tet it does not own stops there and leaves the point for the serial pass,
-// having written nothing. Inserting two points in disjoint owned regions at once is the same
-// as inserting them one after the other, so each batch ends exactly Delaunay.
+// facet with one (at least three vertices in its range; and, for a ghost tet whose hull
+// plane holds the point, the real tet behind it, which has two), and it writes only owned
+// tets, the new ones (all owned) and the back links of the cavity's outer neighbours. No tet
+// has three vertices in two ranges, so no two threads touch a common tet. Conflicts never
+// reach past an owned region unseen: the conflict region of a point is connected, so a
+// thread that meets a conflicting tet it does not own stops there and leaves the point for
+// a later pass, having written nothing. Inserting two points in disjoint owned regions at
+// once is the same as inserting them one after the other, so each batch ends exactly
+// Delaunay. The points left are tried again in slabs across the runs' borders (the same
+// rules, with a slab of coordinates for a range of ids), then one by one.
 //
 //        cavity (tets whose circumsphere holds v)        new tets: one per boundary facet
 //            b ------- c                                     b ------- c
@@ -38,6 +41,8 @@ namespace dt3 {
 namespace {
 
 constexpr TetId kNoTet = 0xFFFFFFFFu;
+constexpr VertexId kInCavity = 0xFFFFFFFDu;  // vertex 0 of a tet in the cavity being built
+static_assert(kInCavity > kMaxVertices && kInCavity != kDeadVertex && kInCavity != kGhostVertex);
 constexpr std::size_t kMargin = 4096;
 
 // kOtherTwo[f][g]: the two local vertices other than f and g (f != g).
@@ -124,6 +129,8 @@ class CavityInserter {
  private:
   TetId walk(TetId t, const double* q) const;
   bool grow(TetId start, const double* q);
+  void unmark();
+  bool conflict(TetId u, const double* q) const;
   // The new tets go into fresh slots (the cavity's are freed only after), so all nb are needed.
   bool have_slots() const { return free_.size() + (slots_.hi - next_) >= bnd_.size(); }
   TetId take_slot() {
@@ -152,6 +159,7 @@ class CavityInserter {
   SlotBlock slots_;
   std::size_t next_;
   std::vector<TetId> free_, cav_, made_;
+  std::vector<VertexId> saved_;  // vertex 0 of each cavity tet, while kInCavity holds its place
   std::vector<FacetRef> bnd_;
 };
 
@@ -184,35 +192,57 @@ TetId CavityInserter<Share>::walk(TetId t, const double* q) const {
   return kNoTet;
 }
 
-// The tets in conflict with q, from start; false at the first one not owned. Membership is
-// a byte per tet (s.in_cavity; a search of the list cost a fifth of this function), set only
-// on owned tets, read only on tets next to owned ones, and cleared again by fill() or on
-// failure, so no two threads touch the same byte.
+// The tets in conflict with q, from start; false at the first one not owned. A cavity tet is
+// marked in its own record: its vertex 0 is swapped for kInCavity (kept in saved_), so the
+// test costs no access besides the record that in_conflict() reads anyway (a byte array cost
+// a cache miss of its own; a search of the list, a fifth of this function). Only owned tets
+// are marked, and no other thread reads them (see the top); unmark() puts the vertex back.
 template <class Share>
 bool CavityInserter<Share>::grow(TetId start, const double* q) {
-  const TetMesh& m = s_.mesh;
-  std::uint8_t* in = s_.in_cavity.data();
+  TetMesh& m = s_.mesh;
   cav_.assign(1, start);
+  saved_.assign(1, m.vertex(start, 0));
+  m.tet(start)[0] = kInCavity;
   bnd_.clear();
-  in[start] = 1;
   for (std::size_t i = 0; i < cav_.size(); ++i) {
     const TetId t = cav_[i];
     for (int f = 0; f < 4; ++f) {
       const TetId u = ref_tet(m.neighbor(t, f));
-      if (in[u]) continue;
-      if (!in_conflict(m, s_.pts.data(), s_.pred, u, q)) {
+      if (m.vertex(u, 0) == kInCavity) continue;
+      if (!conflict(u, q)) {
         bnd_.push_back(make_ref(t, f));
         continue;
       }
       if (!owns(u)) {
-        for (TetId c : cav_) in[c] = 0;
+        unmark();
         return false;
       }
-      in[u] = 1;
       cav_.push_back(u);
+      saved_.push_back(m.vertex(u, 0));
+      m.tet(u)[0] = kInCavity;
     }
   }
   return true;
+}
+
+// in_conflict(), minding the marks: a ghost whose hull plane holds q answers as the real tet
+// behind it, which may be in this cavity, marked (it is then in conflict). That tet has at
+// least two vertices in this thread's share, so no other thread marks or writes it.
+template <class Share>
+bool CavityInserter<Share>::conflict(TetId u, const double* q) const {
+  const TetMesh& m = s_.mesh;
+  const int g = m.ghost_slot(u);
+  if (g >= 0) {
+    const Sign o = orient_replaced(m, s_.pts.data(), s_.pred, u, g, q);
+    if (o != Sign::kZero) return o == Sign::kPositive;
+    if (m.vertex(ref_tet(m.neighbor(u, g)), 0) == kInCavity) return true;
+  }
+  return in_conflict(m, s_.pts.data(), s_.pred, u, q);
+}
+
+template <class Share>
+void CavityInserter<Share>::unmark() {
+  for (std::size_t i = 0; i < cav_.size(); ++i) s_.mesh.tet(cav_[i])[0] = saved_[i];
 }
 
 // Boundary vertex x gets a small local id (its byte in s.vertex_mark, 0 = none; only the
@@ -258,6 +288,7 @@ void CavityInserter<Share>::fill(VertexId v) {
   TetMesh& m = s_.mesh;
   const std::size_t nb = bnd_.size();
   bool small = true;
+  unmark();  // the cavity tets' vertices are read below; they are killed at the end
   made_.resize(nb);
   for (std::size_t i = 0; i < nb; ++i) {
     const TetId t = ref_tet(bnd_[i]);
@@ -293,7 +324,6 @@ void CavityInserter<Share>::fill(VertexId v) {
   named_.clear();
   ghost_id_ = 0;
   for (TetId c : cav_) {
-    s_.in_cavity[c] = 0;
     m.kill(c);
     free_.push_back(c);
   }

@@ -38,7 +38,7 @@ void DelaunayState::allocate(std::size_t k, std::vector<TetId>& out) {
     mesh.resize(first + extra);
     for (std::size_t i = 0; i < extra; ++i) out.push_back(static_cast<TetId>(first + i));
   }
-  if (!flip_scratch) return void(grow_to(in_cavity, mesh.size(), std::uint8_t{0}));
+  if (!flip_scratch) return;
   grow_to(vote, mesh.size(), std::uint64_t{0});
   grow_to(owner, mesh.size(), std::int32_t{-1});
 }
@@ -60,8 +60,6 @@ TetId DelaunayState::grow(std::size_t k) {
   if (flip_scratch) {
     grow_to(vote, mesh.size(), std::uint64_t{0});
     grow_to(owner, mesh.size(), std::int32_t{-1});
-  } else {
-    grow_to(in_cavity, mesh.size(), std::uint8_t{0});
   }
   return static_cast<TetId>(first);
 }

@@ -27,7 +27,7 @@ void free_vector(std::vector<T>& v) {
 
 void release_scratch(DelaunayState& s) {
   free_vector(s.vote), free_vector(s.owner), free_vector(s.scan);
-  free_vector(s.flip_epoch), free_vector(s.in_cavity), free_vector(s.vertex_mark), free_vector(s.loc), free_vector(s.nonstrict);
+  free_vector(s.flip_epoch), free_vector(s.vertex_mark), free_vector(s.loc), free_vector(s.nonstrict);
   free_vector(s.pending), free_vector(s.level), free_vector(s.suspects);
   free_vector(s.pts);  // the output needs only the ids
   free_vector(s.free_slots);

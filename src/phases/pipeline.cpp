@@ -202,9 +202,6 @@ Triangulation triangulate(const double* xyz, std::size_t n, const Options& opt) 
   if (s.flip_scratch) {
     s.vote.assign(s.mesh.size(), 0);
     s.owner.assign(s.mesh.size(), -1);
-  } else {
-    reserve_huge(s.in_cavity, s.mesh.capacity());
-    s.in_cavity.assign(s.mesh.size(), 0);
   }
   st.duplicates = tri.duplicates;
   st.seconds_setup = since(t);

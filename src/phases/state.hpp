@@ -50,7 +50,6 @@ struct DelaunayState {
   std::uint8_t vote_stamp = 0;          // the insertion round's stamp in its vote keys
   std::vector<std::int32_t> owner;    // per tet: index of the split/flip consuming it, or -1
   bool flip_scratch = true;           // vote and owner follow the mesh (the flip kernel only)
-  std::vector<std::uint8_t> in_cavity;  // cavity kernel, per tet: in the cavity being built
   std::vector<std::uint8_t> vertex_mark;  // cavity kernel, per vertex: id on a cavity's boundary
   std::vector<std::uint32_t> scan;
   std::vector<std::uint8_t> flip_epoch;  // per tet: (flip phase number mod 256) that last wrote it
