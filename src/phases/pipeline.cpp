@@ -151,10 +151,11 @@ void rounds(DelaunayState& s, const Options& opt, Stats& st) {
 }
 
 // The cavity kernel: every batch goes in whole (cavity_parallel.cpp), so the mesh is exactly
-// Delaunay after each one and nothing is left for flips or the repair.
+// Delaunay after each one and nothing is left for flips or the repair. No renumbering between
+// batches: the kernel puts new tets in the slots its last cavity freed or in a fresh block,
+// in curve order, so the slots are already in space order (measured without it, interleaved:
+// 1M 2.43 -> 2.35 s, 4M 10.2 -> 9.7 s, minimums; and no second record buffer).
 void cavity_batches(DelaunayState& s, const Options& opt, Stats& st) {
-  std::size_t sorted_at = 0;
-  const std::size_t late = s.vertices() * 51 / 10;
   auto t0 = Clock::now();
   st.first_batch = insert_remaining(s);
   st.seconds_insert += since(t0);
@@ -163,10 +164,6 @@ void cavity_batches(DelaunayState& s, const Options& opt, Stats& st) {
     if (!activate_next_level(s, false)) break;
     st.seconds_insert += since(ta);
     auto ti = Clock::now();
-    if (s.mesh.size() >= 65536 && 2 * s.mesh.size() >= 3 * sorted_at && s.mesh.size() < late) {
-      reorder(s);
-      sorted_at = s.mesh.size();
-    }
     RoundStats rs;
     rs.inserted = s.pending.size();
     const CavityBatchStats cb = insert_batch_by_cavity(s);
