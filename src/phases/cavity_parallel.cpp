@@ -93,8 +93,10 @@ SlotBlock take_slots(DelaunayState& s, std::size_t need, std::vector<TetId>& giv
   return {given.data(), n, fresh, 0, need};
 }
 
+// One per thread. Cache-line aligned: its members change at every insertion, and two of them
+// side by side in a vector shared a line (measured: 1M, 2 threads, 2.50 -> 2.15 s insertion).
 template <class Share>
-class CavityInserter {
+class alignas(64) CavityInserter {
  public:
   CavityInserter(DelaunayState& s, Share r, SlotBlock slots)
       : s_(s), range_(r), slots_(slots), next_(slots.lo) {}
