@@ -114,7 +114,11 @@ class alignas(64) CavityInserter {
     // start was owned when the batch began, so it is this thread's: still owned, or a slot
     // this thread killed (dead) and maybe reused
     if (t == kNoTet && start != kNoTet && !s_.mesh.is_dead(start) && owns(start)) t = walk(start, q);
-    if (t == kNoTet || !grow(t, q) || !have_slots()) return false;
+    if (t == kNoTet || !grow(t, q)) return false;
+    if (!have_slots()) {  // the cavity is marked: undo that, or the next grow reads markers
+      unmark();
+      return false;
+    }
     fill(v);
     return true;
   }

@@ -149,6 +149,30 @@ TEST(Degenerate, CavityKernelCentreOfACosphericalShell) {
   EXPECT_EQ(test::canonical_tets(tri.tets), test::canonical_tets(test::cgal_delaunay(xyz.data(), xyz.size() / 3)));
 }
 
+// Points on a sphere and its centre, which comes late in curve order: every tet of the sphere
+// points has about the sphere as circumsphere, so the centre's cavity is nearly the whole
+// mesh, with more boundary facets than its run (or pass) has slots left. A point refused
+// for want of slots must leave its cavity unmarked (it once kept the cavity's marks, and the
+// next insertion read a marker as a vertex).
+TEST(Degenerate, CavityKernelCentreOfASphereOutOfSlots) {
+  const std::size_t n = 20000;
+  std::vector<double> xyz;
+  const double golden = 3.0 - std::sqrt(5.0);  // Fibonacci sphere: deterministic, near-even
+  for (std::size_t i = 0; i < n; ++i) {
+    const double z = 1.0 - (2.0 * double(i) + 1.0) / double(n), r = std::sqrt(1.0 - z * z);
+    const double a = 3.14159265358979323846 * golden * double(i);
+    xyz.insert(xyz.end(), {r * std::cos(a), r * std::sin(a), z});
+  }
+  xyz.insert(xyz.end(), {0.0, 0.0, 0.0});
+  const auto cgal = test::canonical_tets(test::cgal_delaunay(xyz.data(), n + 1));
+  for (int threads : {1, 2}) {
+    Triangulation tri = run(xyz, threads);
+    expect_verified(xyz, tri);
+    expect_neighbors_consistent(tri);
+    EXPECT_EQ(test::canonical_tets(tri.tets), cgal) << threads << " threads";
+  }
+}
+
 // Grid points hold many exactly coplanar quadruples. Before the 4-4 flip, a facet whose 2-3
 // would make a flat tet stayed stuck, later rounds inserted into the stuck regions, and 18.5%
 // of 1M grid points (6.7% of 100K) were left non-Delaunay for the repair (which then took two
