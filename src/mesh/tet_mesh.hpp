@@ -94,6 +94,7 @@ class TetMesh {
   // place as its neighbour array instead of allocating a second mesh-sized one.
   std::vector<std::int32_t> take_records() { return std::move(data_); }
   std::size_t capacity() const { return data_.capacity() / 8; }
+  static constexpr std::size_t kRecordBytes = 8 * sizeof(std::int32_t);  // per slot
   // The reserved, not yet constructed bytes of slots [size(), size() + k), or nullptr when
   // they exceed the capacity: for faulting the pages in before resize() writes them.
   void* spare_bytes(std::size_t k) {

@@ -49,7 +49,7 @@ TetId DelaunayState::grow(std::size_t k) {
   // resize() then only writes them.
   if (void* spare = mesh.spare_bytes(k); spare && k >= (std::size_t{1} << 16)) {
     constexpr std::uintptr_t kChunk = std::uintptr_t{2} << 20;  // whole huge pages per task
-    const auto a = reinterpret_cast<std::uintptr_t>(spare), e = a + 32 * k;
+    const auto a = reinterpret_cast<std::uintptr_t>(spare), e = a + TetMesh::kRecordBytes * k;
     const std::uintptr_t base = a & ~(kChunk - 1);
     parallel_for(rt, (e - base + kChunk - 1) / kChunk, [&](std::size_t c) {
       const std::uintptr_t lo = std::max(a, base + c * kChunk), hi = std::min(e, base + (c + 1) * kChunk);
