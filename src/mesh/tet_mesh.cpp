@@ -38,6 +38,16 @@ void TetMesh::reserve(std::size_t slots) {
   reserve_huge(data_, 8 * std::min(slots, kMaxTets));
 }
 
+bool link_edge_pairs(TetMesh& mesh, std::vector<std::pair<std::uint64_t, FacetRef>>& by_edge) {
+  std::sort(by_edge.begin(), by_edge.end());
+  for (std::size_t k = 0; k < by_edge.size(); k += 2) {
+    if (k + 1 == by_edge.size() || by_edge[k].first != by_edge[k + 1].first) return false;
+    if (k + 2 < by_edge.size() && by_edge[k + 2].first == by_edge[k].first) return false;
+    mesh.link(by_edge[k].second, by_edge[k + 1].second);
+  }
+  return true;
+}
+
 int local_index(const TetMesh& mesh, TetId t, VertexId v) {
   const VertexId* tv = mesh.tet(t);
   for (int i = 0; i < 4; ++i)

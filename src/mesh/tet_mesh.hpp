@@ -23,6 +23,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace dt3 {
@@ -118,6 +119,16 @@ class TetMesh {
 // Throws dt3::Error(kResources) when `slots` tets exceed kMaxTets (32-bit facet links);
 // TetMesh::resize calls it before it allocates, and tests call it with sizes never allocated.
 void check_tet_slots(std::size_t slots);
+
+// The key of edge {a, b} for link_edge_pairs (the same for either order).
+inline std::uint64_t edge_key(VertexId a, VertexId b) {
+  return (std::uint64_t{a < b ? a : b} << 32) | (a < b ? b : a);
+}
+
+// Links the facets of `by_edge` (edge key, facet) two by two, each pair on one edge: the new
+// facets of a filled cavity meet so across the edges of its boundary. Sorts by_edge; false
+// when an edge has other than two facets (the boundary was not closed).
+bool link_edge_pairs(TetMesh& mesh, std::vector<std::pair<std::uint64_t, FacetRef>>& by_edge);
 
 // Local index (0..3) of vertex v in tet t, or -1.
 int local_index(const TetMesh& mesh, TetId t, VertexId v);

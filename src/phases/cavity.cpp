@@ -165,15 +165,11 @@ TetId fill_cavity(DelaunayState& s, VertexId v, Cavity& c) {
       bool first = true;
       for (int k = 0; k < 4; ++k)
         if (k != g && k != made[i].f) (first ? a : b) = made[i].vert[k], first = false;
-      c.edges.push_back({(std::uint64_t{std::min(a, b)} << 32) | std::max(a, b), make_ref(n, g)});
+      c.edges.push_back({edge_key(a, b), make_ref(n, g)});
     }
   }
-  std::sort(c.edges.begin(), c.edges.end());
-  for (std::size_t k = 0; k < c.edges.size(); k += 2) {
-    if (k + 1 == c.edges.size() || c.edges[k].first != c.edges[k + 1].first)
-      throw Error(ErrorCode::kInternal, "cavity insertion: the cavity boundary is not closed");
-    m.link(c.edges[k].second, c.edges[k + 1].second);
-  }
+  if (!link_edge_pairs(m, c.edges))
+    throw Error(ErrorCode::kInternal, "cavity insertion: the cavity boundary is not closed");
   for (std::size_t i = nb; i < c.tets.size(); ++i) {
     m.kill(c.tets[i]);
     s.free_slots.push_back(c.tets[i]);

@@ -252,7 +252,7 @@ void CavityInserter<Share>::unmark() {
 }
 
 // Boundary vertex x gets a small local id (its byte in s.vertex_mark, 0 = none; only the
-// owning thread ever writes a vertex's byte, as all of a cavity's vertices lie in its range;
+// owning thread ever writes a vertex's byte, as all of a cavity's vertices lie in its share;
 // the infinite vertex's id is kept per inserter). False when there are too many for the table.
 template <class Share>
 bool CavityInserter<Share>::number(VertexId x) {
@@ -348,16 +348,11 @@ void CavityInserter<Share>::link_by_sort(std::size_t nb) {
     const VertexId* w = m.tet(made_[i]);
     for (int g = 0; g < 4; ++g) {
       if (g == f) continue;
-      const VertexId a = w[kOtherTwo[f][g][0]], b = w[kOtherTwo[f][g][1]];
-      edges_.push_back({(std::uint64_t{std::min(a, b)} << 32) | std::max(a, b), make_ref(made_[i], g)});
+      edges_.push_back({edge_key(w[kOtherTwo[f][g][0]], w[kOtherTwo[f][g][1]]), make_ref(made_[i], g)});
     }
   }
-  std::sort(edges_.begin(), edges_.end());
-  for (std::size_t k = 0; k < edges_.size(); k += 2) {
-    if (k + 1 == edges_.size() || edges_[k].first != edges_[k + 1].first)
-      throw Error(ErrorCode::kInternal, "cavity kernel: the cavity boundary is not closed");
-    m.link(edges_[k].second, edges_[k + 1].second);
-  }
+  if (!link_edge_pairs(m, edges_))
+    throw Error(ErrorCode::kInternal, "cavity kernel: the cavity boundary is not closed");
 }
 
 // The second pass: the points a run's border stopped lie along that border. Slabs across
@@ -426,7 +421,7 @@ CavityBatchStats insert_batch_by_cavity(DelaunayState& s) {
   std::vector<std::size_t> b(parts + 1);
   for (int k = 0; k <= parts; ++k) b[k] = np * k / parts;
   // Each insertion adds about 6.75 tets net (the final count per point); 7 per point and a
-  // margin per run (a run out of slots leaves its other points to the serial pass).
+  // margin per run (a run out of slots leaves its other points to the later passes).
   if (s.vertex_mark.size() * 3 < s.pts.size()) s.vertex_mark.assign(s.pts.size() / 3, 0);
   std::vector<TetId> given;
   const SlotBlock all_slots = take_slots(s, 7 * np + kMargin * std::size_t(parts), given);
