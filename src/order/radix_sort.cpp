@@ -7,12 +7,12 @@
 
 namespace dt3 {
 
-void radix_sort(const Runtime& rt, std::vector<KeyedIndex>& items, int key_bits) {
+void radix_sort(const Runtime& rt, BigVector<KeyedIndex>& items, int key_bits) {
   constexpr int kDigit = 8, kBuckets = 1 << kDigit;
   const std::size_t n = items.size();
   if (n < 2) return;
   const int chunks = (n < 65536 || rt.threads <= 1) ? 1 : rt.threads;
-  std::vector<KeyedIndex> other;
+  BigVector<KeyedIndex> other;
   reserve_huge(other, n);  // fresh 4 KiB pages cost several times the sort itself
   other.resize(n);
   std::vector<std::size_t> offset(std::size_t(chunks) * kBuckets);

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "parallel/memory.hpp"
 #include "parallel/parallel.hpp"
 
 namespace dt3 {
@@ -18,6 +19,6 @@ struct KeyedIndex {
 };
 
 // Sorts by key, stably; only the low `key_bits` bits of the keys are looked at.
-void radix_sort(const Runtime& rt, std::vector<KeyedIndex>& items, int key_bits = 64);
+void radix_sort(const Runtime& rt, BigVector<KeyedIndex>& items, int key_bits = 64);
 
 }  // namespace dt3

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <new>
 #include <vector>
 
 namespace dt3 {
@@ -56,5 +57,67 @@ void grow_to(std::vector<T, A>& v, std::size_t n, const T& value) {
   if (n > v.capacity()) reserve_huge(v, std::max(n, v.capacity() + v.capacity() / 2));
   v.resize(n, value);
 }
+
+// Where a PageAllocator maps its arrays itself. Under AddressSanitizer every array goes
+// through operator new instead, so that overflows are still caught.
+#if defined(__SANITIZE_ADDRESS__)
+inline constexpr bool kMapArrays = false;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+inline constexpr bool kMapArrays = false;
+#else
+inline constexpr bool kMapArrays = true;
+#endif
+#else
+inline constexpr bool kMapArrays = true;
+#endif
+inline constexpr std::size_t kMapMin = std::size_t{1} << 20;   // mapped on its own from here
+inline constexpr std::size_t kHugeMin = std::size_t{4} << 20;  // 2 MiB-aligned, huge pages
+
+inline std::size_t mapped_length(std::size_t bytes) { return (bytes + 4095) & ~std::size_t{4095}; }
+
+// A mapping of `bytes` (whole 4 KiB pages; from kHugeMin on, starting on a 2 MiB boundary so
+// that all of it but the tail can be huge pages), or operator new below kMapMin.
+inline void* map_array(std::size_t bytes) {
+  if (!kMapArrays || bytes < kMapMin) return ::operator new(bytes);
+  const std::size_t len = mapped_length(bytes);
+  const std::size_t slack = bytes >= kHugeMin ? (std::size_t{2} << 20) : 0;
+  void* p = mmap(nullptr, len + slack, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  if (p == MAP_FAILED) throw std::bad_alloc();
+  if (slack == 0) return p;
+  const auto a = reinterpret_cast<std::uintptr_t>(p);
+  const std::uintptr_t b = (a + slack - 1) & ~(slack - 1);
+  if (b > a) munmap(p, b - a);
+  if (a + slack > b) munmap(reinterpret_cast<void*>(b + len), a + slack - b);
+  madvise(reinterpret_cast<void*>(b), len, MADV_HUGEPAGE);
+  return reinterpret_cast<void*>(b);
+}
+
+inline void unmap_array(void* p, std::size_t bytes) noexcept {
+  if (!kMapArrays || bytes < kMapMin) return ::operator delete(p);
+  munmap(p, mapped_length(bytes));
+}
+
+// The allocator of the big per-point and per-tet arrays (BigVector). Why not malloc: after a
+// big block is freed, glibc raises its mmap threshold (up to 32 MiB) and then serves arrays
+// of several MiB from its heap, where one freed between live ones stays resident (8 MB of
+// the peak at 1M points); and malloc's blocks start anywhere in a 2 MiB page, so an array of
+// a few MiB got few huge pages. Each array here is its own mapping, unmapped when freed.
+template <class T>
+struct PageAllocator {
+  using value_type = T;
+  PageAllocator() = default;
+  template <class U>
+  constexpr PageAllocator(const PageAllocator<U>&) noexcept {}
+  T* allocate(std::size_t n) {
+    if (n > SIZE_MAX / sizeof(T)) throw std::bad_array_new_length();
+    return static_cast<T*>(map_array(n * sizeof(T)));
+  }
+  void deallocate(T* p, std::size_t n) noexcept { unmap_array(p, n * sizeof(T)); }
+  friend bool operator==(const PageAllocator&, const PageAllocator&) { return true; }
+};
+
+template <class T>
+using BigVector = std::vector<T, PageAllocator<T>>;
 
 }  // namespace dt3

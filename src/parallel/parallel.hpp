@@ -98,8 +98,8 @@ std::size_t exclusive_scan(const Runtime& rt, std::size_t n, Count&& count,
 }
 
 // Appends value(i) for every i < n with keep(i) to out, in index order.
-template <class T, class Keep, class Value>
-void compact(const Runtime& rt, std::size_t n, Keep&& keep, Value&& value, std::vector<T>& out,
+template <class Out, class Keep, class Value>
+void compact(const Runtime& rt, std::size_t n, Keep&& keep, Value&& value, Out& out,
              std::vector<std::uint32_t>& scratch) {
   std::size_t total = exclusive_scan(rt, n, [&](std::size_t i) { return keep(i) ? 1u : 0u; }, scratch);
   std::size_t base = out.size();

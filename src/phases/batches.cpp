@@ -38,8 +38,8 @@ void atomic_max_tet(TetId& word, TetId value) {  // kNoVertexTet counts as below
 }
 
 // A tet of each inserted vertex: the largest id among its real tets (deterministic).
-std::vector<TetId> tet_of_each_vertex(const DelaunayState& s) {
-  std::vector<TetId> vtet(s.vertices(), kNoVertexTet);
+BigVector<TetId> tet_of_each_vertex(const DelaunayState& s) {
+  BigVector<TetId> vtet(s.vertices(), kNoVertexTet);
   parallel_for(s.rt, s.mesh.size(), [&](std::size_t i) {
     const TetId t = static_cast<TetId>(i);
     if (s.mesh.is_dead(t) || s.mesh.is_ghost(t)) return;
@@ -104,7 +104,7 @@ void assign_levels(DelaunayState& s) {
     const int g = std::clamp(static_cast<int>(std::lround(std::sqrt(std::sqrt(double(nv)) / 1.5))), 1, 32);
     for (VertexId v : hull_seeds(s, g)) s.level[v] = static_cast<std::uint8_t>(top);
   }
-  std::vector<VertexId> kept;
+  BigVector<VertexId> kept;
   for (VertexId v : s.pending)
     if (s.level[v] == top) kept.push_back(v);
   s.pending.swap(kept);
@@ -114,11 +114,11 @@ bool activate_next_level(DelaunayState& s, bool locate_points) {
   if (s.active_level == 0) return false;
   const int lv = --s.active_level;
   const std::size_t nv = s.vertices();
-  std::vector<TetId> vtet = tet_of_each_vertex(s);
+  BigVector<TetId> vtet = tet_of_each_vertex(s);
   // Each new vertex starts at the inserted vertex before it in curve order (the first
   // inserted one for those before every inserted vertex).
-  std::vector<VertexId> fresh;
-  std::vector<TetId> start;
+  BigVector<VertexId> fresh;
+  BigVector<TetId> start;
   TetId last = kNoVertexTet, first_known = kNoVertexTet;
   for (VertexId v = 0; v < nv; ++v) {
     if (s.loc[v] == kInserted && vtet[v] != kNoVertexTet) {
@@ -137,7 +137,7 @@ bool activate_next_level(DelaunayState& s, bool locate_points) {
     s.loc[v] = locate(s, &t, 1, s.point(v), &boundary);
     s.nonstrict[v] = boundary;
   });
-  std::vector<VertexId> merged(s.pending.size() + fresh.size());
+  BigVector<VertexId> merged(s.pending.size() + fresh.size());
   std::merge(s.pending.begin(), s.pending.end(), fresh.begin(), fresh.end(), merged.begin());
   s.pending.swap(merged);
   return true;

@@ -41,6 +41,8 @@ namespace dt3 {
 namespace {
 
 constexpr TetId kNoTet = 0xFFFFFFFFu;
+constexpr TetId kNoStart = 0xFFFFFFFEu;  // in loc during a pass: no owned start tet (> kMaxTets)
+static_assert(kNoStart > kMaxTets && kNoStart != kInserted);
 constexpr VertexId kInCavity = 0xFFFFFFFDu;  // vertex 0 of a tet in the cavity being built
 static_assert(kInCavity > kMaxVertices && kInCavity != kDeadVertex && kInCavity != kGhostVertex);
 constexpr std::size_t kMargin = 4096;
@@ -358,9 +360,10 @@ void CavityInserter<Share>::link_by_sort(std::size_t nb) {
 // The second pass: the points a run's border stopped lie along that border. Slabs across
 // it (cut at quantiles of the points' coordinate along their widest axis) insert most of them
 // in parallel; only those near where a slab border crosses a run border are left (returned,
-// in id order). near[j]: a tet near rest[j] (its run's last insertion when it was stopped).
-std::vector<VertexId> slab_pass(DelaunayState& s, int parts, const std::vector<VertexId>& rest,
-                                std::vector<TetId>& near, CavityBatchStats& out) {
+// in id order). loc[rest[j]]: a tet near rest[j] (its run's last insertion when it was
+// stopped), or kNoStart.
+BigVector<VertexId> slab_pass(DelaunayState& s, int parts, const BigVector<VertexId>& rest,
+                                CavityBatchStats& out) {
   const std::size_t m = rest.size();
   double lo[3], hi[3];
   for (int a = 0; a < 3; ++a) lo[a] = hi[a] = s.point(rest[0])[a];
@@ -395,20 +398,20 @@ std::vector<VertexId> slab_pass(DelaunayState& s, int parts, const std::vector<V
   // The start tets are checked before any thread writes, as in the first pass.
   parallel_tasks(s.rt, parts, [&](int k) {
     for (std::size_t j : mine[k]) {
-      const TetId t = near[j];
-      if (!(t < s.mesh.size() && !s.mesh.is_dead(t) && ins[k].owns(t))) near[j] = kNoTet;
+      TetId& t = s.loc[rest[j]];
+      if (!(t < s.mesh.size() && !s.mesh.is_dead(t) && ins[k].owns(t))) t = kNoStart;
     }
   });
-  std::vector<std::uint8_t> done(m, 0);
   parallel_tasks(s.rt, parts, [&](int k) {
-    for (std::size_t j : mine[k]) done[j] = ins[k].insert(rest[j], near[j]);
+    for (std::size_t j : mine[k]) {
+      TetId& t = s.loc[rest[j]];
+      if (ins[k].insert(rest[j], t == kNoStart ? kNoTet : t)) t = kInserted;
+    }
   });
   for (const auto& in : ins) in.release(s.free_slots), out.sorted += in.sorted;
-  std::vector<VertexId> left;
-  for (std::size_t j = 0; j < m; ++j) {
-    if (done[j]) s.loc[rest[j]] = kInserted;
-    else left.push_back(rest[j]);
-  }
+  BigVector<VertexId> left;
+  for (VertexId v : rest)
+    if (s.loc[v] != kInserted) left.push_back(v);
   return left;
 }
 
@@ -420,46 +423,48 @@ CavityBatchStats insert_batch_by_cavity(DelaunayState& s) {
   const int parts = static_cast<int>(std::min<std::size_t>(s.rt.threads, np / 256 + 1));
   std::vector<std::size_t> b(parts + 1);
   for (int k = 0; k <= parts; ++k) b[k] = np * k / parts;
-  // Each insertion adds about 6.75 tets net (the final count per point); 7 per point and a
-  // margin per run (a run out of slots leaves its other points to the later passes).
   if (s.vertex_mark.size() * 3 < s.pts.size()) s.vertex_mark.assign(s.pts.size() / 3, 0);
+  // Each run gets s.cavity_rate slots per point and a margin. Slots given and not used stay
+  // dead, faulted in for nothing, so the rate is the last batch's (see the end); a run that
+  // runs out leaves its last points to the slab pass, which costs little more.
+  const std::size_t live_before = s.mesh.size() - s.free_slots.size();
+  std::vector<std::size_t> first(parts + 1, 0);
+  for (int k = 0; k < parts; ++k)
+    first[k + 1] = first[k] + static_cast<std::size_t>(s.cavity_rate * double(b[k + 1] - b[k])) + kMargin;
   std::vector<TetId> given;
-  const SlotBlock all_slots = take_slots(s, 7 * np + kMargin * std::size_t(parts), given);
+  const SlotBlock all_slots = take_slots(s, first[parts], given);
   std::vector<CavityInserter<Range>> ins;
   ins.reserve(parts);
   for (int k = 0; k < parts; ++k) {
     Range r{k == 0 ? 0 : s.pending[b[k]], k + 1 == parts ? 0xFFFFFFF0u : s.pending[b[k + 1]]};
     SlotBlock part = all_slots;
-    part.lo = 7 * b[k] + kMargin * k, part.hi = 7 * b[k + 1] + kMargin * (k + 1);
+    part.lo = first[k], part.hi = first[k + 1];
     ins.emplace_back(s, r, part);
   }
-  // Each point's located tet, kept only if its run owns it; read before any thread writes,
-  // since another run may rewrite a tet it does not own.
-  std::vector<TetId> start(np);
+  // loc holds each point's start: its located tet, kept only if its run owns it (checked
+  // before any thread writes, since another run may rewrite a tet it does not own); then
+  // kInserted, or a tet near the point for the second pass.
   parallel_tasks(s.rt, parts, [&](int k) {
     for (std::size_t i = b[k]; i < b[k + 1]; ++i) {
-      const TetId t = s.loc[s.pending[i]];
-      start[i] = t < s.mesh.size() && !s.mesh.is_dead(t) && ins[k].owns(t) ? t : kNoTet;
+      TetId& t = s.loc[s.pending[i]];
+      if (!(t < s.mesh.size() && !s.mesh.is_dead(t) && ins[k].owns(t))) t = kNoStart;
     }
   });
-  std::vector<std::uint8_t> done(np, 0);
   parallel_tasks(s.rt, parts, [&](int k) {
     for (std::size_t i = b[k]; i < b[k + 1]; ++i) {
-      done[i] = ins[k].insert(s.pending[i], start[i]);
-      if (!done[i]) start[i] = ins[k].hint;  // a tet near it, for the second pass
+      TetId& t = s.loc[s.pending[i]];
+      const bool in = ins[k].insert(s.pending[i], t == kNoStart ? kNoTet : t);
+      t = in ? kInserted : ins[k].hint == kNoTet ? kNoStart : ins[k].hint;
     }
   });
-  std::vector<VertexId> rest;
-  std::vector<TetId> near;
-  for (std::size_t i = 0; i < np; ++i) {
-    if (done[i]) s.loc[s.pending[i]] = kInserted;
-    else rest.push_back(s.pending[i]), near.push_back(start[i]);
-  }
+  BigVector<VertexId> rest;
+  for (VertexId v : s.pending)
+    if (s.loc[v] != kInserted) rest.push_back(v);
   CavityBatchStats out;
   for (const auto& in : ins) in.release(s.free_slots), out.sorted += in.sorted;
   if (parts > 1 && rest.size() >= 64 * std::size_t(parts)) {
     out.slab = rest.size();
-    rest = slab_pass(s, parts, rest, near, out);
+    rest = slab_pass(s, parts, rest, out);
   }
   out.serial = parts > 1 ? rest.size() : 0;
   if (parts > 1 && !rest.empty()) {
@@ -467,7 +472,7 @@ CavityBatchStats insert_batch_by_cavity(DelaunayState& s) {
     // insertion of their own run (walks never leave the range now, so only slots can end it).
     std::vector<TetId> given_serial;
     CavityInserter<Range> all(s, Range{0, 0xFFFFFFF0u}, take_slots(s, 7 * rest.size() + kMargin, given_serial));
-    std::vector<VertexId> left;
+    BigVector<VertexId> left;
     for (std::size_t i = 0; i < rest.size(); ++i) {
       const TetId t = s.loc[rest[i]];
       const TetId st = t < s.mesh.size() && !s.mesh.is_dead(t) ? t : kNoTet;
@@ -481,6 +486,12 @@ CavityBatchStats insert_batch_by_cavity(DelaunayState& s) {
   }
   s.pending.swap(rest);
   insert_remaining(s);  // whatever the slots did not cover (none, in practice)
+  // The net tets per point of this batch, for the next one's slots, with a little over: the
+  // rate changes little from batch to batch (measured at 1M points, the three parallel
+  // batches: uniform 6.79, 6.74, 6.75; sphere shell 6.70, 6.66, 6.71). With 7 for every
+  // batch, 225K slots were left dead at the end of 1M uniform points; now about 40K.
+  const std::size_t live_after = s.mesh.size() - s.free_slots.size();
+  s.cavity_rate = std::clamp(1.005 * double(live_after - live_before) / double(np) + 0.01, 1.0, 7.0);
   return out;
 }
 

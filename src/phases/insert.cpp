@@ -288,7 +288,7 @@ std::size_t insertion_round(DelaunayState& s, ActiveSet& touched) {
   parallel_for(s.rt, kh, [&](std::size_t j) {
     for (int g = 0; g < patches[j].size; ++g) s.owner[patches[j].ghost[g]] = -1;
   });
-  std::vector<VertexId> rest;
+  BigVector<VertexId> rest;
   compact(
       s.rt, s.pending.size(), [&](std::size_t i) { return s.loc[s.pending[i]] != kInserted; },
       [&](std::size_t i) { return s.pending[i]; }, rest, s.scan);

@@ -20,9 +20,9 @@ namespace dt3 {
 
 namespace {
 
-template <class T>
-void free_vector(std::vector<T>& v) {
-  std::vector<T>().swap(v);
+template <class V>
+void free_vector(V& v) {
+  V().swap(v);
 }
 
 void release_scratch(DelaunayState& s) {

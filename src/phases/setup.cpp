@@ -58,7 +58,7 @@ void sort_and_merge(DelaunayState& s, const double* xyz, std::size_t n, Triangul
   s.pred = Predicates(lo, hi);
   double scale[3];
   for (int k = 0; k < 3; ++k) scale[k] = hi[k] > lo[k] ? 2097151.0 / (hi[k] - lo[k]) : 0.0;
-  std::vector<KeyedIndex> keyed;
+  BigVector<KeyedIndex> keyed;
   reserve_huge(keyed, n);
   keyed.resize(n);
   parallel_for(s.rt, n, [&](std::size_t i) {

@@ -9,6 +9,7 @@
 
 #include "dt3/triangulate.hpp"
 #include "mesh/tet_mesh.hpp"
+#include "parallel/memory.hpp"
 #include "parallel/parallel.hpp"
 #include "predicates/predicates.hpp"
 
@@ -32,16 +33,16 @@ struct FlipWorkDeleter {
 struct DelaunayState {
   Runtime rt;
   InsertionRule rule = InsertionRule::kCircumcenter;
-  std::vector<double> pts;          // 3 per vertex: distinct points in space-filling-curve order
-  std::vector<std::uint32_t> orig;  // per vertex: its input index
+  BigVector<double> pts;          // 3 per vertex: distinct points in space-filling-curve order
+  BigVector<std::uint32_t> orig;  // per vertex: its input index
   Predicates pred{kOrigin, kOrigin};  // replaced by the bounding box in set-up
   TetMesh mesh;
   std::vector<TetId> free_slots;    // dead slots to reuse, most recent last
 
-  std::vector<TetId> loc;             // per vertex: the tet holding it, or kInserted
-  std::vector<std::uint8_t> nonstrict;  // per vertex: lies on the boundary of loc (no 1-4)
-  std::vector<VertexId> pending;      // vertices of the active levels not yet inserted, by id
-  std::vector<std::uint8_t> level;    // per vertex: its batch (batches.hpp); highest first
+  BigVector<TetId> loc;             // per vertex: the tet holding it, or kInserted
+  BigVector<std::uint8_t> nonstrict;  // per vertex: lies on the boundary of loc (no 1-4)
+  BigVector<VertexId> pending;      // vertices of the active levels not yet inserted, by id
+  BigVector<std::uint8_t> level;    // per vertex: its batch (batches.hpp); highest first
   int active_level = 0;
   std::vector<TetId> suspects;        // tets left with an unflippable non-Delaunay facet
 
@@ -50,7 +51,8 @@ struct DelaunayState {
   std::uint8_t vote_stamp = 0;          // the insertion round's stamp in its vote keys
   std::vector<std::int32_t> owner;    // per tet: index of the split/flip consuming it, or -1
   bool flip_scratch = true;           // vote and owner follow the mesh (the flip kernel only)
-  std::vector<std::uint8_t> vertex_mark;  // cavity kernel, per vertex: id on a cavity's boundary
+  BigVector<std::uint8_t> vertex_mark;  // cavity kernel, per vertex: id on a cavity's boundary
+  double cavity_rate = 7.0;  // cavity kernel: slots per point of a batch (cavity_parallel.cpp)
   std::vector<std::uint32_t> scan;
   std::vector<std::uint8_t> flip_epoch;  // per tet: (flip phase number mod 256) that last wrote it
   std::uint32_t flip_phases = 0;

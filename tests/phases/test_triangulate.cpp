@@ -9,6 +9,10 @@
 #include "dt3/generate.hpp"
 #include "dt3/triangulate.hpp"
 #include "dt3/verify.hpp"
+#include "phases/batches.hpp"
+#include "phases/cavity_parallel.hpp"
+#include "phases/output.hpp"
+#include "phases/state.hpp"
 #include "support/cgal_dt.hpp"
 #include "support/test_scale.hpp"
 
@@ -171,6 +175,32 @@ TEST(Degenerate, CavityKernelCentreOfASphereOutOfSlots) {
     expect_neighbors_consistent(tri);
     EXPECT_EQ(test::canonical_tets(tri.tets), cgal) << threads << " threads";
   }
+}
+
+// Each run of a batch gets slots for the rate of the batch before (plus a margin), so a batch
+// that makes more tets per point than the one before runs out of slots: the points left go
+// to the slab pass and then one by one. Here the rate is far too low for every batch.
+TEST(CavityKernel, RunsOutOfSlotsWhenTheRateIsTooLow) {
+  const std::size_t n = test::scaled(60000);
+  std::vector<double> xyz = generate_points(Distribution::kUniform, n, 5);
+  DelaunayState s;
+  s.rt.threads = 2;
+  s.flip_scratch = false;
+  Triangulation tri;
+  setup_phase(s, xyz.data(), n, tri);
+  assign_levels(s);
+  insert_remaining(s);
+  std::size_t slab = 0;
+  while (activate_next_level(s, false)) {
+    s.cavity_rate = 1.0;
+    slab += insert_batch_by_cavity(s).slab;
+    ASSERT_EQ(check_mesh(s.mesh, s.pts.data()), "");
+  }
+  EXPECT_GT(slab, n / 2);  // most points were left by their run
+  write_output(s, tri);
+  expect_verified(xyz, tri);
+  expect_neighbors_consistent(tri);
+  EXPECT_EQ(test::canonical_tets(tri.tets), test::canonical_tets(test::cgal_delaunay(xyz.data(), n)));
 }
 
 // Grid points hold many exactly coplanar quadruples. Before the 4-4 flip, a facet whose 2-3
