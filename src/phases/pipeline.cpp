@@ -162,6 +162,7 @@ void cavity_batches(DelaunayState& s, const Options& opt, Stats& st) {
   for (;;) {
     auto ta = Clock::now();
     if (!activate_next_level(s, false)) break;
+    if (s.active_level == 0) BigVector<std::uint8_t>().swap(s.level);  // the last batch
     st.seconds_insert += since(ta);
     auto ti = Clock::now();
     RoundStats rs;
@@ -193,9 +194,9 @@ Triangulation triangulate(const double* xyz, std::size_t n, const Options& opt) 
   reset_predicate_counts();
 
   auto t = Clock::now();
+  s.flip_scratch = opt.kernel == Kernel::kFlip;  // the cavity kernel keeps nothing per tet
   setup_phase(s, xyz, n, tri);
   assign_levels(s);
-  s.flip_scratch = opt.kernel == Kernel::kFlip;  // the cavity kernel keeps nothing per tet
   if (s.flip_scratch) {
     s.vote.assign(s.mesh.size(), 0);
     s.owner.assign(s.mesh.size(), -1);

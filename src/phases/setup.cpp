@@ -116,20 +116,20 @@ double dist2(const double* a, const double* b) {
   return d;
 }
 
-// Four vertices in general position, spread out (floating-point guesses, exact checks).
-void first_tetrahedron(const DelaunayState& s, VertexId out[4]) {
-  const std::size_t nv = s.vertices();
-  if (nv < 4)
-    throw Error(ErrorCode::kDegenerate,
-                "input has only " + std::to_string(nv) + " distinct points: at least 4 are needed");
-  VertexId a = 0, b = 1, c = kGhostVertex, d = kGhostVertex;
-  for (VertexId v = 0; v < nv; ++v)
+enum class Span { kSolid, kLine, kPlane };
+
+// Four vertices in general position, spread out (floating-point guesses, exact checks), among
+// every stride-th vertex; kLine or kPlane when those span no more.
+Span pick_tetrahedron(const DelaunayState& s, VertexId stride, VertexId out[4]) {
+  const VertexId nv = static_cast<VertexId>(s.vertices());
+  VertexId a = 0, b = stride, c = kGhostVertex, d = kGhostVertex;
+  for (VertexId v = 0; v < nv; v += stride)
     if (s.point(v)[0] < s.point(a)[0]) a = v;
-  b = a == 0 ? 1 : 0;
-  for (VertexId v = 0; v < nv; ++v)
+  b = a == 0 ? stride : 0;
+  for (VertexId v = 0; v < nv; v += stride)
     if (v != a && dist2(s.point(v), s.point(a)) > dist2(s.point(b), s.point(a))) b = v;
   double best = -1;
-  for (VertexId v = 0; v < nv; ++v) {
+  for (VertexId v = 0; v < nv; v += stride) {
     if (v == a || v == b || collinear(s.point(a), s.point(b), s.point(v))) continue;
     const double *p = s.point(a), *q = s.point(b), *r = s.point(v);
     double u[3] = {q[0] - p[0], q[1] - p[1], q[2] - p[2]}, w[3] = {r[0] - p[0], r[1] - p[1], r[2] - p[2]};
@@ -137,9 +137,9 @@ void first_tetrahedron(const DelaunayState& s, VertexId out[4]) {
     double area = cx * cx + cy * cy + cz * cz;
     if (area > best) best = area, c = v;
   }
-  if (c == kGhostVertex) throw Error(ErrorCode::kDegenerate, "input spans only a line: no tetrahedra");
+  if (c == kGhostVertex) return Span::kLine;
   best = -1;
-  for (VertexId v = 0; v < nv; ++v) {
+  for (VertexId v = 0; v < nv; v += stride) {
     if (v == a || v == b || v == c) continue;
     Sign o = s.pred.orient3d(s.point(a), s.point(b), s.point(c), s.point(v));
     if (o == Sign::kZero) continue;
@@ -151,9 +151,27 @@ void first_tetrahedron(const DelaunayState& s, VertexId out[4]) {
                  m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
     if (std::fabs(det) > best) best = std::fabs(det), d = v;
   }
-  if (d == kGhostVertex) throw Error(ErrorCode::kDegenerate, "input spans only a plane: no tetrahedra");
+  if (d == kGhostVertex) return Span::kPlane;
   if (s.pred.orient3d(s.point(a), s.point(b), s.point(c), s.point(d)) == Sign::kNegative) std::swap(c, d);
   out[0] = a, out[1] = b, out[2] = c, out[3] = d;
+  return Span::kSolid;
+}
+
+// The first tetrahedron, picked among a sample of about 8192 vertices (spread over the whole
+// input: they are in curve order), or among all of them when the sample is flat. Four scans
+// of every point took 0.03 s at 1M points, one thread; its shape hardly matters.
+void first_tetrahedron(const DelaunayState& s, VertexId out[4]) {
+  const std::size_t nv = s.vertices();
+  if (nv < 4)
+    throw Error(ErrorCode::kDegenerate,
+                "input has only " + std::to_string(nv) + " distinct points: at least 4 are needed");
+  const VertexId stride = static_cast<VertexId>(std::max<std::size_t>(1, nv / 8192));
+  if (stride > 1 && pick_tetrahedron(s, stride, out) == Span::kSolid) return;
+  switch (pick_tetrahedron(s, 1, out)) {
+    case Span::kSolid: return;
+    case Span::kLine: throw Error(ErrorCode::kDegenerate, "input spans only a line: no tetrahedra");
+    case Span::kPlane: throw Error(ErrorCode::kDegenerate, "input spans only a plane: no tetrahedra");
+  }
 }
 
 // Tet 0 = the first tetrahedron; tets 1..4 = the ghosts on its facets.
@@ -162,9 +180,11 @@ void build_first_mesh(DelaunayState& s, const VertexId v[4]) {
   // most structured inputs); reserving that once spares the copies and faults of regrowth.
   const std::size_t expected = s.vertices() * 7 + 4096;
   s.mesh.reserve(expected);
-  reserve_huge(s.vote, expected);
-  reserve_huge(s.owner, expected);
-  reserve_huge(s.flip_epoch, expected);
+  if (s.flip_scratch) {
+    reserve_huge(s.vote, expected);
+    reserve_huge(s.owner, expected);
+    reserve_huge(s.flip_epoch, expected);
+  }
   s.mesh.resize(5);
   s.mesh.set_tet(0, v[0], v[1], v[2], v[3]);
   TetId all[5] = {0, 1, 2, 3, 4};
@@ -180,7 +200,7 @@ void locate_all(DelaunayState& s, const VertexId first[4]) {
   const std::size_t nv = s.vertices();
   reserve_huge(s.loc, nv);
   s.loc.assign(nv, 0);
-  s.nonstrict.assign(nv, 0);
+  if (s.flip_scratch) s.nonstrict.assign(nv, 0);  // (the cavity kernel never splits 1-4)
   for (int i = 0; i < 4; ++i) s.loc[first[i]] = kInserted;
   parallel_for(s.rt, nv, [&](std::size_t v) {
     if (s.loc[v] == kInserted) return;
@@ -194,7 +214,7 @@ void locate_all(DelaunayState& s, const VertexId first[4]) {
       }
       boundary |= o == Sign::kZero;
     }
-    s.nonstrict[v] = boundary;
+    if (s.flip_scratch) s.nonstrict[v] = boundary;
   });
   s.pending.clear();
   reserve_huge(s.pending, nv);

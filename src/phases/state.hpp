@@ -50,7 +50,7 @@ struct DelaunayState {
   std::vector<std::uint64_t> vote;      // per tet: insertion vote, then the flip passes' vote
   std::uint8_t vote_stamp = 0;          // the insertion round's stamp in its vote keys
   std::vector<std::int32_t> owner;    // per tet: index of the split/flip consuming it, or -1
-  bool flip_scratch = true;           // vote and owner follow the mesh (the flip kernel only)
+  bool flip_scratch = true;  // the flip kernel: vote, owner, flip_epoch, nonstrict (set before set-up)
   BigVector<std::uint8_t> vertex_mark;  // cavity kernel, per vertex: id on a cavity's boundary
   double cavity_rate = 7.0;  // cavity kernel: slots per point of a batch (cavity_parallel.cpp)
   std::vector<std::uint32_t> scan;
