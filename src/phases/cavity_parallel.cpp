@@ -150,14 +150,14 @@ class alignas(64) CavityInserter {
     return slots_.at(next_++);
   }
   void fill(VertexId v);
-  bool number(VertexId x);
-  std::uint8_t id_of(VertexId x) const;
-  void link_pair(FacetRef r, VertexId a, VertexId b);
+  std::uint8_t number(VertexId x);  // 0: no id left
+  void link_pair(FacetRef r, std::uint8_t i, std::uint8_t j);
   void link_by_sort(std::size_t nb);
 
   static constexpr std::size_t kIds = 128;  // local ids of boundary vertices, 1..kIds-1
   std::vector<FacetRef> pairs_ = std::vector<FacetRef>(kIds * kIds, kNoFacet);
   std::vector<VertexId> named_;
+  std::vector<std::uint32_t> made_ids_;  // per new tet: its vertices' local ids (bytes; v's is 0)
   std::uint8_t ghost_id_ = 0;
   std::size_t linked_ = 0;
   std::vector<std::pair<std::uint64_t, FacetRef>> edges_;
@@ -255,28 +255,21 @@ void CavityInserter<Share>::unmark() {
 
 // Boundary vertex x gets a small local id (its byte in s.vertex_mark, 0 = none; only the
 // owning thread ever writes a vertex's byte, as all of a cavity's vertices lie in its share;
-// the infinite vertex's id is kept per inserter). False when there are too many for the table.
+// the infinite vertex's id is kept per inserter). 0 when there are too many for the table.
 template <class Share>
-bool CavityInserter<Share>::number(VertexId x) {
+std::uint8_t CavityInserter<Share>::number(VertexId x) {
   std::uint8_t& id = x == kGhostVertex ? ghost_id_ : s_.vertex_mark[x];
-  if (id) return true;
-  if (named_.size() + 1 >= kIds) return false;
+  if (id || named_.size() + 1 >= kIds) return id;
   named_.push_back(x);
   id = static_cast<std::uint8_t>(named_.size());
-  return true;
-}
-
-template <class Share>
-std::uint8_t CavityInserter<Share>::id_of(VertexId x) const {
-  return x == kGhostVertex ? ghost_id_ : s_.vertex_mark[x];
+  return id;
 }
 
 // Each edge of the cavity's boundary is held by exactly two new facets. They meet in a table
 // indexed by the edge's two local ids, which they leave empty again (a hash of the vertex
 // ids cost half of fill(); turning around each edge through the cavity cost more still).
 template <class Share>
-void CavityInserter<Share>::link_pair(FacetRef r, VertexId a, VertexId b) {
-  std::uint8_t i = id_of(a), j = id_of(b);
+void CavityInserter<Share>::link_pair(FacetRef r, std::uint8_t i, std::uint8_t j) {
   if (i > j) std::swap(i, j);
   FacetRef& e = pairs_[std::size_t{i} * kIds + j];
   if (e == kNoFacet) {
@@ -298,29 +291,42 @@ void CavityInserter<Share>::fill(VertexId v) {
   bool small = true;
   unmark();  // the cavity tets' vertices are read below; they are killed at the end
   made_.resize(nb);
+  made_ids_.resize(nb);
   for (std::size_t i = 0; i < nb; ++i) {
     const TetId t = ref_tet(bnd_[i]);
     const int f = ref_facet(bnd_[i]);
-    // Cheap insurance against a cavity that is not star-shaped (a bug, never the input): a
-    // real tet the point cannot see would come out flat or inverted.
-    const int g = m.ghost_slot(t);
-    if ((g < 0 || g == f) &&
-        orient_replaced(m, s_.pts.data(), s_.pred, t, f, s_.point(v)) != Sign::kPositive)
-      throw Error(ErrorCode::kInternal, "cavity kernel: a new tet would not be positive");
+    // Insurance against a cavity that is not star-shaped (a bug, never the input: exact
+    // predicates make the conflict region star-shaped): a real tet the point cannot see
+    // would come out flat or inverted. Only with Options::check and in debug builds: it
+    // cost 6% of the insertion time (400K points, 1 thread, minimums of 11 runs).
+    if (s_.check_cavities) {
+      const int g = m.ghost_slot(t);
+      if ((g < 0 || g == f) &&
+          orient_replaced(m, s_.pts.data(), s_.pred, t, f, s_.point(v)) != Sign::kPositive)
+        throw Error(ErrorCode::kInternal, "cavity kernel: a new tet would not be positive");
+    }
     const TetId n = take_slot();
     const VertexId* w = m.tet(t);
-    for (int k = 0; k < 3; ++k) small = small && number(w[kFacetVertex[f][k]]);
+    std::uint32_t ids = 0;  // the local id of each vertex of the new tet but v, a byte each
+    for (int k = 0; k < 4; ++k) {
+      if (k == f) continue;
+      const std::uint8_t id = number(w[k]);
+      small = small && id != 0;
+      ids |= std::uint32_t{id} << (8 * k);
+    }
     m.set_tet(n, f == 0 ? v : w[0], f == 1 ? v : w[1], f == 2 ? v : w[2], f == 3 ? v : w[3]);
     m.link(make_ref(n, f), m.neighbor(t, f));
     made_[i] = n;
+    made_ids_[i] = ids;
   }
   if (small) {
     linked_ = 0;
     for (std::size_t i = 0; i < nb; ++i) {
       const int f = ref_facet(bnd_[i]);
-      const VertexId* w = m.tet(made_[i]);
+      const std::uint32_t ids = made_ids_[i];
+      auto id = [&](int k) { return static_cast<std::uint8_t>(ids >> (8 * kOtherTwo[f][k & 3][k >> 2])); };
       for (int g = 0; g < 4; ++g)  // facet g holds v and the boundary edge opposite vertex g
-        if (g != f) link_pair(make_ref(made_[i], g), w[kOtherTwo[f][g][0]], w[kOtherTwo[f][g][1]]);
+        if (g != f) link_pair(make_ref(made_[i], g), id(g), id(4 + g));
     }
     if (2 * linked_ != 3 * nb)  // an unpaired facet would also be left in the table
       throw Error(ErrorCode::kInternal, "cavity kernel: the cavity boundary is not closed");

@@ -195,6 +195,7 @@ Triangulation triangulate(const double* xyz, std::size_t n, const Options& opt) 
 
   auto t = Clock::now();
   s.flip_scratch = opt.kernel == Kernel::kFlip;  // the cavity kernel keeps nothing per tet
+  s.check_cavities = opt.check || kDebugBuild;
   setup_phase(s, xyz, n, tri);
   assign_levels(s);
   if (s.flip_scratch) {
