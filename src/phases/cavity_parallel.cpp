@@ -140,7 +140,7 @@ class alignas(64) CavityInserter {
   void unmark();
   bool conflict(TetId u, const double* q) const;
   // The new tets go into fresh slots (the cavity's are freed only after), so all nb are needed.
-  bool have_slots() const { return free_.size() + (slots_.hi - next_) >= bnd_.size(); }
+  bool have_slots() const { return free_.size() + (slots_.hi - next_) >= n_bnd_; }
   TetId take_slot() {
     if (!free_.empty()) {
       TetId t = free_.back();
@@ -166,9 +166,14 @@ class alignas(64) CavityInserter {
   Share range_;
   SlotBlock slots_;
   std::size_t next_;
-  std::vector<TetId> free_, cav_, made_;
-  std::vector<VertexId> saved_;  // vertex 0 of each cavity tet, while kInCavity holds its place
+  std::vector<TetId> free_, made_;
+  // The cavity of the last grow(): its tets (cav_, see there) with the vertex 0 each had
+  // while kInCavity held its place (saved_), and its boundary facets (bnd_), n_cav_ and n_bnd_
+  // of each (the buffers are longer).
+  std::vector<FacetRef> cav_;
+  std::vector<VertexId> saved_;
   std::vector<FacetRef> bnd_;
+  std::size_t n_cav_ = 0, n_bnd_ = 0;
 };
 
 // Visibility walk (as cavity.cpp's, with the same hashed choice among exits so it cannot
@@ -208,29 +213,42 @@ TetId CavityInserter<Share>::walk(TetId t, const double* q) const {
 template <class Share>
 bool CavityInserter<Share>::grow(TetId start, const double* q) {
   TetMesh& m = s_.mesh;
-  cav_.assign(1, start);
-  saved_.assign(1, m.vertex(start, 0));
-  m.tet(start)[0] = kInCavity;
-  bnd_.clear();
-  for (std::size_t i = 0; i < cav_.size(); ++i) {
-    const TetId t = cav_[i];
-    for (int f = 0; f < 4; ++f) {
-      const TetId u = ref_tet(m.neighbor(t, f));
-      if (m.vertex(u, 0) == kInCavity) continue;
-      if (!conflict(u, q)) {
-        bnd_.push_back(make_ref(t, f));
-        continue;
-      }
-      if (!owns(u)) {
-        unmark();
-        return false;
-      }
-      cav_.push_back(u);
-      saved_.push_back(m.vertex(u, 0));
-      m.tet(u)[0] = kInCavity;
+  // cav_ holds 4 u + the facet of u that faces the tet it was reached from, which is in the
+  // cavity already and so is not looked at again (the start has none: all four are). The
+  // counts live in locals, the buffers only grow: push_back's bookkeeping was a tenth of
+  // this function.
+  std::size_t nc = 0, nb = 0;
+  auto add = [&](TetId u, int back) {
+    if (nc == cav_.size()) cav_.resize(2 * nc + 64), saved_.resize(2 * nc + 64);
+    cav_[nc] = make_ref(u, back);
+    saved_[nc++] = m.vertex(u, 0);
+    m.tet(u)[0] = kInCavity;
+  };
+  auto visit = [&](TetId t, int f) {  // false: a conflicting tet this thread does not own
+    const FacetRef r = m.neighbor(t, f);
+    const TetId u = ref_tet(r);
+    if (m.vertex(u, 0) == kInCavity) return true;
+    if (!conflict(u, q)) {
+      if (nb == bnd_.size()) bnd_.resize(2 * nb + 64);
+      bnd_[nb++] = make_ref(t, f);
+      return true;
     }
+    if (!owns(u)) return false;
+    add(u, ref_facet(r));
+    return true;
+  };
+  add(start, 0);
+  bool ok = visit(start, 0);
+  for (int f = 1; f < 4 && ok; ++f) ok = visit(start, f);
+  for (std::size_t i = 1; i < nc && ok; ++i) {
+    const TetId t = ref_tet(cav_[i]);
+    const int back = ref_facet(cav_[i]);
+    for (int f = 0; f < 4 && ok; ++f)
+      if (f != back) ok = visit(t, f);
   }
-  return true;
+  n_cav_ = nc, n_bnd_ = nb;
+  if (!ok) unmark();
+  return ok;
 }
 
 // in_conflict(), minding the marks: a ghost whose hull plane holds q answers as the real tet
@@ -250,7 +268,7 @@ bool CavityInserter<Share>::conflict(TetId u, const double* q) const {
 
 template <class Share>
 void CavityInserter<Share>::unmark() {
-  for (std::size_t i = 0; i < cav_.size(); ++i) s_.mesh.tet(cav_[i])[0] = saved_[i];
+  for (std::size_t i = 0; i < n_cav_; ++i) s_.mesh.tet(ref_tet(cav_[i]))[0] = saved_[i];
 }
 
 // Boundary vertex x gets a small local id (its byte in s.vertex_mark, 0 = none; only the
@@ -287,7 +305,7 @@ void CavityInserter<Share>::link_pair(FacetRef r, std::uint8_t i, std::uint8_t j
 template <class Share>
 void CavityInserter<Share>::fill(VertexId v) {
   TetMesh& m = s_.mesh;
-  const std::size_t nb = bnd_.size();
+  const std::size_t nb = n_bnd_;
   bool small = true;
   unmark();  // the cavity tets' vertices are read below; they are killed at the end
   made_.resize(nb);
@@ -337,7 +355,8 @@ void CavityInserter<Share>::fill(VertexId v) {
     if (x != kGhostVertex) s_.vertex_mark[x] = 0;
   named_.clear();
   ghost_id_ = 0;
-  for (TetId c : cav_) {
+  for (std::size_t i = 0; i < n_cav_; ++i) {
+    const TetId c = ref_tet(cav_[i]);
     m.kill(c);
     free_.push_back(c);
   }
