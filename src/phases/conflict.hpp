@@ -12,6 +12,14 @@
 #include "mesh/tet_mesh.hpp"
 #include "predicates/predicates.hpp"
 
+// The conflict test runs about fifty times per inserted point; GCC stopped inlining it into
+// the cavity search once that became a lambda (a call per test, 3% of the run).
+#if defined(__GNUC__)
+#define DT3_HOT_INLINE inline __attribute__((always_inline))
+#else
+#define DT3_HOT_INLINE inline
+#endif
+
 namespace dt3 {
 
 inline const double* point_of(const double* pts, VertexId v) { return pts + 3 * std::size_t{v}; }
@@ -25,7 +33,7 @@ inline Sign orient_replaced(const TetMesh& mesh, const double* pts, const Predic
   return pred.orient3d(p[0], p[1], p[2], p[3]);
 }
 
-inline bool in_conflict(const TetMesh& mesh, const double* pts, const Predicates& pred, TetId t,
+DT3_HOT_INLINE bool in_conflict(const TetMesh& mesh, const double* pts, const Predicates& pred, TetId t,
                         const double* q) {
   int g = mesh.ghost_slot(t);
   if (g < 0) {
