@@ -11,14 +11,6 @@
 
 namespace dt3 {
 
-void TetMesh::set_tet(TetId t, VertexId a, VertexId b, VertexId c, VertexId d) {
-  VertexId* v = tet(t);
-  v[0] = a;
-  v[1] = b;
-  v[2] = c;
-  v[3] = d;
-}
-
 void check_tet_slots(std::size_t slots) {
   if (slots > kMaxTets)
     throw Error(ErrorCode::kResources,

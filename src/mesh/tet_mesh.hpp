@@ -76,7 +76,10 @@ class TetMesh {
            (v[3] == kGhostVertex);
   }
 
-  void set_tet(TetId t, VertexId a, VertexId b, VertexId c, VertexId d);
+  void set_tet(TetId t, VertexId a, VertexId b, VertexId c, VertexId d) {
+    VertexId* v = tet(t);
+    v[0] = a, v[1] = b, v[2] = c, v[3] = d;
+  }
   // Links facet fa of ta and facet fb of tb to each other.
   void link(TetId ta, int fa, TetId tb, int fb) { link(make_ref(ta, fa), make_ref(tb, fb)); }
   void link(FacetRef a, FacetRef b) {

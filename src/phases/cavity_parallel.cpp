@@ -150,7 +150,7 @@ class alignas(64) CavityInserter {
     return slots_.at(next_++);
   }
   void fill(VertexId v);
-  std::uint8_t number(VertexId x);  // 0: no id left
+  std::uint8_t number(std::uint8_t* mark, VertexId x);  // 0: no id left
   void link_pair(FacetRef r, std::uint8_t i, std::uint8_t j);
   void link_by_sort(std::size_t nb);
 
@@ -191,12 +191,17 @@ TetId CavityInserter<Share>::walk(TetId t, const double* q) const {
       if (orient_replaced(m, pts, s_.pred, t, g, q) == Sign::kPositive) return t;
       next = m.neighbor(t, g);
     } else {
-      int exits[4], n = 0;
-      for (int i = 0; i < 4; ++i)
-        if (i != from && orient_replaced(m, pts, s_.pred, t, i, q) == Sign::kNegative) exits[n++] = i;
-      if (n == 0) return t;  // q inside or on the boundary: t is in conflict with it either way
+      // The facets in an order that starts at a hashed one; the walk leaves by the first
+      // that q is beyond (on average fewer tests than finding all of them first).
       h ^= h << 13, h ^= h >> 7, h ^= h << 17;
-      next = m.neighbor(t, exits[h % static_cast<std::uint64_t>(n)]);
+      int exit = -1;
+      for (int j = 0, i = static_cast<int>(h & 3); j < 4; ++j, i = (i + 1) & 3)
+        if (i != from && orient_replaced(m, pts, s_.pred, t, i, q) == Sign::kNegative) {
+          exit = i;
+          break;
+        }
+      if (exit < 0) return t;  // q inside or on the boundary: t is in conflict with it either way
+      next = m.neighbor(t, exit);
     }
     t = ref_tet(next);
     from = g >= 0 ? -1 : ref_facet(next);
@@ -275,8 +280,8 @@ void CavityInserter<Share>::unmark() {
 // owning thread ever writes a vertex's byte, as all of a cavity's vertices lie in its share;
 // the infinite vertex's id is kept per inserter). 0 when there are too many for the table.
 template <class Share>
-std::uint8_t CavityInserter<Share>::number(VertexId x) {
-  std::uint8_t& id = x == kGhostVertex ? ghost_id_ : s_.vertex_mark[x];
+std::uint8_t CavityInserter<Share>::number(std::uint8_t* mark, VertexId x) {
+  std::uint8_t& id = x == kGhostVertex ? ghost_id_ : mark[x];
   if (id || named_.size() + 1 >= kIds) return id;
   named_.push_back(x);
   id = static_cast<std::uint8_t>(named_.size());
@@ -310,32 +315,41 @@ void CavityInserter<Share>::fill(VertexId v) {
   unmark();  // the cavity tets' vertices are read below; they are killed at the end
   made_.resize(nb);
   made_ids_.resize(nb);
+  // Base pointers in locals: the marks are bytes, and a byte store may alias any member, so
+  // through s_ and this every access would reload them.
+  std::uint8_t* const mark = s_.vertex_mark.data();
+  const FacetRef* const bnd = bnd_.data();
+  TetId* const made = made_.data();
+  std::uint32_t* const made_ids = made_ids_.data();
+  const double* const q = s_.point(v);
   for (std::size_t i = 0; i < nb; ++i) {
-    const TetId t = ref_tet(bnd_[i]);
-    const int f = ref_facet(bnd_[i]);
+    const TetId t = ref_tet(bnd[i]);
+    const int f = ref_facet(bnd[i]);
     // Insurance against a cavity that is not star-shaped (a bug, never the input: exact
     // predicates make the conflict region star-shaped): a real tet the point cannot see
     // would come out flat or inverted. Only with Options::check and in debug builds: it
     // cost 6% of the insertion time (400K points, 1 thread, minimums of 11 runs).
     if (s_.check_cavities) {
       const int g = m.ghost_slot(t);
-      if ((g < 0 || g == f) &&
-          orient_replaced(m, s_.pts.data(), s_.pred, t, f, s_.point(v)) != Sign::kPositive)
+      if ((g < 0 || g == f) && orient_replaced(m, s_.pts.data(), s_.pred, t, f, q) != Sign::kPositive)
         throw Error(ErrorCode::kInternal, "cavity kernel: a new tet would not be positive");
     }
     const TetId n = take_slot();
-    const VertexId* w = m.tet(t);
+    VertexId w[4];
+    std::copy_n(m.tet(t), 4, w);
+    const FacetRef out = m.neighbor(t, f);
     std::uint32_t ids = 0;  // the local id of each vertex of the new tet but v, a byte each
     for (int k = 0; k < 4; ++k) {
       if (k == f) continue;
-      const std::uint8_t id = number(w[k]);
+      const std::uint8_t id = number(mark, w[k]);
       small = small && id != 0;
       ids |= std::uint32_t{id} << (8 * k);
     }
-    m.set_tet(n, f == 0 ? v : w[0], f == 1 ? v : w[1], f == 2 ? v : w[2], f == 3 ? v : w[3]);
-    m.link(make_ref(n, f), m.neighbor(t, f));
-    made_[i] = n;
-    made_ids_[i] = ids;
+    w[f] = v;
+    m.set_tet(n, w[0], w[1], w[2], w[3]);
+    m.link(make_ref(n, f), out);
+    made[i] = n;
+    made_ids[i] = ids;
   }
   if (small) {
     linked_ = 0;
