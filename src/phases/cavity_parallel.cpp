@@ -150,6 +150,8 @@ class alignas(64) CavityInserter {
     return slots_.at(next_++);
   }
   void fill(VertexId v);
+  bool make_tets(VertexId v);
+  void link_by_ids(std::size_t nb);
   std::uint8_t number(std::uint8_t* mark, VertexId x);  // 0: no id left
   void link_pair(FacetRef r, std::uint8_t i, std::uint8_t j);
   void link_by_sort(std::size_t nb);
@@ -310,9 +312,28 @@ void CavityInserter<Share>::link_pair(FacetRef r, std::uint8_t i, std::uint8_t j
 template <class Share>
 void CavityInserter<Share>::fill(VertexId v) {
   TetMesh& m = s_.mesh;
+  unmark();  // the cavity tets' vertices are read below; they are killed at the end
+  if (make_tets(v)) link_by_ids(n_bnd_);
+  else link_by_sort(n_bnd_);
+  for (VertexId x : named_)
+    if (x != kGhostVertex) s_.vertex_mark[x] = 0;
+  named_.clear();
+  ghost_id_ = 0;
+  for (std::size_t i = 0; i < n_cav_; ++i) {
+    const TetId c = ref_tet(cav_[i]);
+    m.kill(c);
+    free_.push_back(c);
+  }
+  hint = made_[0];
+}
+
+// The new tets, each linked to its outer neighbour, with the local ids of their boundary
+// vertices (made_ids_); false when the ids ran out.
+template <class Share>
+bool CavityInserter<Share>::make_tets(VertexId v) {
+  TetMesh& m = s_.mesh;
   const std::size_t nb = n_bnd_;
   bool small = true;
-  unmark();  // the cavity tets' vertices are read below; they are killed at the end
   made_.resize(nb);
   made_ids_.resize(nb);
   // Base pointers in locals: the marks are bytes, and a byte store may alias any member, so
@@ -351,30 +372,22 @@ void CavityInserter<Share>::fill(VertexId v) {
     made[i] = n;
     made_ids[i] = ids;
   }
-  if (small) {
-    linked_ = 0;
-    for (std::size_t i = 0; i < nb; ++i) {
-      const int f = ref_facet(bnd_[i]);
-      const std::uint32_t ids = made_ids_[i];
-      auto id = [&](int k) { return static_cast<std::uint8_t>(ids >> (8 * kOtherTwo[f][k & 3][k >> 2])); };
-      for (int g = 0; g < 4; ++g)  // facet g holds v and the boundary edge opposite vertex g
-        if (g != f) link_pair(make_ref(made_[i], g), id(g), id(4 + g));
-    }
-    if (2 * linked_ != 3 * nb)  // an unpaired facet would also be left in the table
-      throw Error(ErrorCode::kInternal, "cavity kernel: the cavity boundary is not closed");
-  } else {
-    link_by_sort(nb);
+  return small;
+}
+
+// Pairs the new tets' facets through v across the boundary edges, by the edges' local ids.
+template <class Share>
+void CavityInserter<Share>::link_by_ids(std::size_t nb) {
+  linked_ = 0;
+  for (std::size_t i = 0; i < nb; ++i) {
+    const int f = ref_facet(bnd_[i]);
+    const std::uint32_t ids = made_ids_[i];
+    auto id = [&](int k) { return static_cast<std::uint8_t>(ids >> (8 * kOtherTwo[f][k & 3][k >> 2])); };
+    for (int g = 0; g < 4; ++g)  // facet g holds v and the boundary edge opposite vertex g
+      if (g != f) link_pair(make_ref(made_[i], g), id(g), id(4 + g));
   }
-  for (VertexId x : named_)
-    if (x != kGhostVertex) s_.vertex_mark[x] = 0;
-  named_.clear();
-  ghost_id_ = 0;
-  for (std::size_t i = 0; i < n_cav_; ++i) {
-    const TetId c = ref_tet(cav_[i]);
-    m.kill(c);
-    free_.push_back(c);
-  }
-  hint = made_[0];
+  if (2 * linked_ != 3 * nb)  // an unpaired facet would also be left in the table
+    throw Error(ErrorCode::kInternal, "cavity kernel: the cavity boundary is not closed");
 }
 
 // The pairing for a boundary with more vertices than the table has ids (rare: large cavities
@@ -505,10 +518,13 @@ CavityBatchStats insert_batch_by_cavity(DelaunayState& s) {
     out.slab = rest.size();
     rest = slab_pass(s, parts, rest, out);
   }
-  out.serial = parts > 1 ? rest.size() : 0;
-  if (parts > 1 && !rest.empty()) {
+  out.serial = rest.size();
+  if (!rest.empty()) {
     // The points left go in one by one, one range holding everything, from the last
     // insertion of their own run (walks never leave the range now, so only slots can end it).
+    // With one run these are the points its slots did not cover: insert_remaining() would
+    // take them too, but its per-tet marks cost 4 bytes per tet (sphere shell, 1M points,
+    // 1 thread: 508 points, peak 339 -> 288 MB).
     std::vector<TetId> given_serial;
     CavityInserter<Range> all(s, Range{0, 0xFFFFFFF0u}, take_slots(s, 7 * rest.size() + kMargin, given_serial));
     BigVector<VertexId> left;

@@ -180,28 +180,37 @@ TEST(Degenerate, CavityKernelCentreOfASphereOutOfSlots) {
 // Each run of a batch gets slots for the rate of the batch before (plus a margin), so a batch
 // that makes more tets per point than the one before runs out of slots: the points left go
 // to the slab pass and then one by one. Here the rate is far too low for every batch.
-TEST(CavityKernel, RunsOutOfSlotsWhenTheRateIsTooLow) {
+// With one thread, the points a run's slots did not cover went to insert_remaining(), whose
+// per-tet marks took 4 bytes per tet (sphere shell, 1M points: 508 points, peak 288 -> 339
+// MB); they now go in one by one by the cavity kernel's own serial pass, as with two.
+void run_out_of_slots(int threads) {
   const std::size_t n = test::scaled(60000);
   std::vector<double> xyz = generate_points(Distribution::kUniform, n, 5);
   DelaunayState s;
-  s.rt.threads = 2;
+  s.rt.threads = threads;
   s.flip_scratch = false;
   Triangulation tri;
   setup_phase(s, xyz.data(), n, tri);
   assign_levels(s);
   insert_remaining(s);
-  std::size_t slab = 0;
+  std::size_t slab = 0, serial = 0;
   while (activate_next_level(s, false)) {
     s.cavity_rate = 1.0;
-    slab += insert_batch_by_cavity(s).slab;
+    const CavityBatchStats b = insert_batch_by_cavity(s);
+    slab += b.slab, serial += b.serial;
+    ASSERT_TRUE(s.pending.empty());
     ASSERT_EQ(check_mesh(s.mesh, s.pts.data()), "");
   }
-  EXPECT_GT(slab, n / 2);  // most points were left by their run
+  if (threads > 1) EXPECT_GT(slab, n / 2);  // most points were left by their run
+  else EXPECT_GT(serial, n / 2);             // ... and with one run, to the serial pass
   write_output(s, tri);
   expect_verified(xyz, tri);
   expect_neighbors_consistent(tri);
   EXPECT_EQ(test::canonical_tets(tri.tets), test::canonical_tets(test::cgal_delaunay(xyz.data(), n)));
 }
+
+TEST(CavityKernel, RunsOutOfSlotsWhenTheRateIsTooLow) { run_out_of_slots(2); }
+TEST(CavityKernel, OneThreadRunOutOfSlotsStaysInTheKernel) { run_out_of_slots(1); }
 
 // Grid points hold many exactly coplanar quadruples. Before the 4-4 flip, a facet whose 2-3
 // would make a flat tet stayed stuck, later rounds inserted into the stuck regions, and 18.5%
