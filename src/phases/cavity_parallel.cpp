@@ -30,6 +30,7 @@
 #include "phases/cavity_parallel.hpp"
 
 #include <algorithm>
+#include <array>
 #include <limits>
 #include <utility>
 
@@ -53,6 +54,23 @@ constexpr int kOtherTwo[4][4][2] = {
     {{2, 3}, {0, 0}, {0, 3}, {0, 2}},
     {{1, 3}, {0, 3}, {0, 0}, {0, 1}},
     {{1, 2}, {0, 2}, {0, 1}, {0, 0}}};
+
+// kFacetEdges[f][j] for the new tet on boundary facet f (its vertex f is the new point):
+// facet g = kFacetVertex[f][j] of it holds the new point and the boundary edge of the two
+// vertices other than f and g, given here as the bit shifts of their ids in made_ids_.
+struct FacetEdge {
+  int g, shift_a, shift_b;
+};
+constexpr std::array<std::array<FacetEdge, 3>, 4> facet_edges() {
+  std::array<std::array<FacetEdge, 3>, 4> t{};
+  for (int f = 0; f < 4; ++f)
+    for (int j = 0; j < 3; ++j) {
+      const int g = kFacetVertex[f][j];
+      t[f][j] = {g, 8 * kOtherTwo[f][g][0], 8 * kOtherTwo[f][g][1]};
+    }
+  return t;
+}
+constexpr auto kFacetEdges = facet_edges();
 
 // A thread's share of the vertices (the infinite vertex is in every share): a run of ids.
 struct Range {
@@ -158,7 +176,8 @@ class alignas(64) CavityInserter {
 
   static constexpr std::size_t kIds = 128;  // local ids of boundary vertices, 1..kIds-1
   std::vector<FacetRef> pairs_ = std::vector<FacetRef>(kIds * kIds, kNoFacet);
-  std::vector<VertexId> named_;
+  std::array<VertexId, kIds> named_;  // the vertices with an id, n_named_ of them
+  std::size_t n_named_ = 0;
   std::vector<std::uint32_t> made_ids_;  // per new tet: its vertices' local ids (bytes; v's is 0)
   std::uint8_t ghost_id_ = 0;
   std::size_t linked_ = 0;
@@ -249,9 +268,8 @@ bool CavityInserter<Share>::grow(TetId start, const double* q) {
   for (int f = 1; f < 4 && ok; ++f) ok = visit(start, f);
   for (std::size_t i = 1; i < nc && ok; ++i) {
     const TetId t = ref_tet(cav_[i]);
-    const int back = ref_facet(cav_[i]);
-    for (int f = 0; f < 4 && ok; ++f)
-      if (f != back) ok = visit(t, f);
+    const int* other = kFacetVertex[ref_facet(cav_[i])];  // the three facets but the back one
+    ok = visit(t, other[0]) && visit(t, other[1]) && visit(t, other[2]);
   }
   n_cav_ = nc, n_bnd_ = nb;
   if (!ok) unmark();
@@ -284,26 +302,31 @@ void CavityInserter<Share>::unmark() {
 template <class Share>
 std::uint8_t CavityInserter<Share>::number(std::uint8_t* mark, VertexId x) {
   std::uint8_t& id = x == kGhostVertex ? ghost_id_ : mark[x];
-  if (id || named_.size() + 1 >= kIds) return id;
-  named_.push_back(x);
-  id = static_cast<std::uint8_t>(named_.size());
+  // Without a branch (whether x is new to this cavity was a tenth of the mispredictions): x
+  // is written to the list always and kept only when it gets an id.
+  const std::uint32_t old = id, fresh = std::uint32_t{old == 0} & std::uint32_t{n_named_ + 1 < kIds};
+  named_[n_named_] = x;
+  n_named_ += fresh;
+  id = static_cast<std::uint8_t>(old | (n_named_ & (0u - fresh)));
   return id;
 }
 
 // Each edge of the cavity's boundary is held by exactly two new facets. They meet in a table
 // indexed by the edge's two local ids, which they leave empty again (a hash of the vertex
 // ids cost half of fill(); turning around each edge through the cavity cost more still).
+// Without branches, by masks: which id is the smaller, and whether a facet comes first or
+// second, are coin tosses (they were a third of the kernel's mispredicted branches). The
+// first facet's link is written as kNoFacet; its pair, coming second, overwrites it.
 template <class Share>
 void CavityInserter<Share>::link_pair(FacetRef r, std::uint8_t i, std::uint8_t j) {
-  if (i > j) std::swap(i, j);
-  FacetRef& e = pairs_[std::size_t{i} * kIds + j];
-  if (e == kNoFacet) {
-    e = r;
-  } else {
-    s_.mesh.link(e, r);
-    e = kNoFacet;
-    ++linked_;
-  }
+  const std::uint32_t a = i, b = j, lower = a ^ ((a ^ b) & (0u - std::uint32_t{b < a}));
+  FacetRef& e = pairs_[std::size_t{lower} * kIds + (a ^ b ^ lower)];
+  const FacetRef old = e;
+  const std::uint32_t second = 0u - std::uint32_t{old != kNoFacet};  // all ones or zero
+  s_.mesh.link_at((old & second) | (r & ~second)) = r;  // old's link, or r's own ...
+  s_.mesh.link_at(r) = old;                             // ... then overwritten
+  e = r | second;  // kNoFacet is all ones
+  linked_ += second & 1;
 }
 
 // One new tet per boundary facet (the cavity tet behind it with its far vertex replaced by
@@ -315,9 +338,9 @@ void CavityInserter<Share>::fill(VertexId v) {
   unmark();  // the cavity tets' vertices are read below; they are killed at the end
   if (make_tets(v)) link_by_ids(n_bnd_);
   else link_by_sort(n_bnd_);
-  for (VertexId x : named_)
-    if (x != kGhostVertex) s_.vertex_mark[x] = 0;
-  named_.clear();
+  for (std::size_t k = 0; k < n_named_; ++k)
+    if (named_[k] != kGhostVertex) s_.vertex_mark[named_[k]] = 0;
+  n_named_ = 0;
   ghost_id_ = 0;
   for (std::size_t i = 0; i < n_cav_; ++i) {
     const TetId c = ref_tet(cav_[i]);
@@ -360,8 +383,7 @@ bool CavityInserter<Share>::make_tets(VertexId v) {
     std::copy_n(m.tet(t), 4, w);
     const FacetRef out = m.neighbor(t, f);
     std::uint32_t ids = 0;  // the local id of each vertex of the new tet but v, a byte each
-    for (int k = 0; k < 4; ++k) {
-      if (k == f) continue;
+    for (int k : kFacetVertex[f]) {  // (a table, not a test of k == f: that one mispredicts)
       const std::uint8_t id = number(mark, w[k]);
       small = small && id != 0;
       ids |= std::uint32_t{id} << (8 * k);
@@ -382,9 +404,9 @@ void CavityInserter<Share>::link_by_ids(std::size_t nb) {
   for (std::size_t i = 0; i < nb; ++i) {
     const int f = ref_facet(bnd_[i]);
     const std::uint32_t ids = made_ids_[i];
-    auto id = [&](int k) { return static_cast<std::uint8_t>(ids >> (8 * kOtherTwo[f][k & 3][k >> 2])); };
-    for (int g = 0; g < 4; ++g)  // facet g holds v and the boundary edge opposite vertex g
-      if (g != f) link_pair(make_ref(made_[i], g), id(g), id(4 + g));
+    for (const FacetEdge& e : kFacetEdges[f])  // a table: a test of g == f mispredicts
+      link_pair(make_ref(made_[i], e.g), static_cast<std::uint8_t>(ids >> e.shift_a),
+                static_cast<std::uint8_t>(ids >> e.shift_b));
   }
   if (2 * linked_ != 3 * nb)  // an unpaired facet would also be left in the table
     throw Error(ErrorCode::kInternal, "cavity kernel: the cavity boundary is not closed");

@@ -9,6 +9,8 @@
 // side; a facet between a real and a ghost tet is always locally Delaunay.
 #pragma once
 
+#include <algorithm>
+
 #include "mesh/tet_mesh.hpp"
 #include "predicates/predicates.hpp"
 
@@ -28,8 +30,13 @@ inline const double* point_of(const double* pts, VertexId v) { return pts + 3 * 
 // gives kPositive).
 inline Sign orient_replaced(const TetMesh& mesh, const double* pts, const Predicates& pred,
                             TetId t, int i, const double* q) {
-  const double* p[4];
-  for (int k = 0; k < 4; ++k) p[k] = k == i ? q : point_of(pts, mesh.vertex(t, k));
+  // Without a branch (which slot is replaced is a coin toss in a walk): all four looked up,
+  // slot i's as vertex 0 (it may be the infinite vertex, with no point), then replaced.
+  VertexId w[4];
+  std::copy_n(mesh.tet(t), 4, w);
+  w[i] = 0;
+  const double* p[4] = {point_of(pts, w[0]), point_of(pts, w[1]), point_of(pts, w[2]), point_of(pts, w[3])};
+  p[i] = q;
   return pred.orient3d(p[0], p[1], p[2], p[3]);
 }
 
