@@ -197,8 +197,8 @@ class alignas(64) CavityInserter {
   std::size_t n_cav_ = 0, n_bnd_ = 0;
 };
 
-// Visibility walk (as cavity.cpp's, with the same hashed choice among exits so it cannot
-// cycle), stopping with kNoTet at the first tet it does not own. t must be owned.
+// Visibility walk, stochastic as cavity.cpp's (a hash picks where the facets' order starts,
+// so it cannot cycle), stopping with kNoTet at the first tet it does not own. t must be owned.
 template <class Share>
 TetId CavityInserter<Share>::walk(TetId t, const double* q) const {
   const TetMesh& m = s_.mesh;
@@ -546,7 +546,7 @@ CavityBatchStats insert_batch_by_cavity(DelaunayState& s) {
     // insertion of their own run (walks never leave the range now, so only slots can end it).
     // With one run these are the points its slots did not cover: insert_remaining() would
     // take them too, but its per-tet marks cost 4 bytes per tet (sphere shell, 1M points,
-    // 1 thread: 508 points, peak 339 -> 288 MB).
+    // 1 thread: 508 points, peak 339 -> 286 MB).
     std::vector<TetId> given_serial;
     CavityInserter<Range> all(s, Range{0, 0xFFFFFFF0u}, take_slots(s, 7 * rest.size() + kMargin, given_serial));
     BigVector<VertexId> left;

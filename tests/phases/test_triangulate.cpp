@@ -181,9 +181,9 @@ TEST(Degenerate, CavityKernelCentreOfASphereOutOfSlots) {
 // that makes more tets per point than the one before runs out of slots: the points left go
 // to the slab pass and then one by one. Here the rate is far too low for every batch.
 // With one thread, the points a run's slots did not cover went to insert_remaining(), whose
-// per-tet marks took 4 bytes per tet (sphere shell, 1M points: 508 points, peak 288 -> 339
+// per-tet marks took 4 bytes per tet (sphere shell, 1M points: 508 points, peak 286 -> 339
 // MB); they now go in one by one by the cavity kernel's own serial pass, as with two.
-void run_out_of_slots(int threads) {
+static void run_out_of_slots(int threads) {
   const std::size_t n = test::scaled(60000);
   std::vector<double> xyz = generate_points(Distribution::kUniform, n, 5);
   DelaunayState s;
