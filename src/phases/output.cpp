@@ -44,6 +44,19 @@ void release_tail(std::vector<std::int32_t>& v, std::size_t used) {
   if (hi > lo) madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_DONTNEED);
 }
 
+// Built last, when the mesh is gone: every input point keeps itself but the merged ones.
+void write_vertex_map(DelaunayState& s, Triangulation& tri) {
+  reserve_huge(tri.vertex_map, s.inputs);
+  tri.vertex_map.resize(s.inputs);
+  std::uint32_t* map = tri.vertex_map.data();
+  parallel_for(s.rt, (s.inputs + 4095) / 4096, [&](std::size_t c) {
+    for (std::size_t i = 4096 * c; i < std::min(s.inputs, 4096 * c + 4096); ++i)
+      map[i] = static_cast<std::uint32_t>(i);
+  });
+  for (const auto& [input, kept] : s.merged) map[input] = kept;
+  free_vector(s.merged);
+}
+
 }  // namespace
 
 void write_output(DelaunayState& s, Triangulation& tri) {
@@ -111,6 +124,7 @@ void write_output(DelaunayState& s, Triangulation& tri) {
   words.resize(4 * m);
   release_tail(words, 4 * m);
   tri.neighbors = std::move(words);
+  write_vertex_map(s, tri);
 }
 
 }  // namespace dt3

@@ -79,17 +79,18 @@ void sort_and_merge(DelaunayState& s, const double* xyz, std::size_t n, Triangul
     for (j = i + 1; j < n && keyed[j].key == keyed[i].key;) ++j;
     if (j - i > 1) std::stable_sort(keyed.begin() + i, keyed.begin() + j, by_point);
   }
-  reserve_huge(tri.vertex_map, n);
-  tri.vertex_map.resize(n);
   s.orig.clear();
   reserve_huge(s.orig, n);
+  s.merged.clear();
+  s.inputs = n;
   for (std::size_t i = 0; i < n; ++i) {
     const double* p = xyz + 3 * std::size_t{keyed[i].index};
     bool same = !s.orig.empty() && keyed[i].key == keyed[i - 1].key &&
                 !lex_less(xyz + 3 * std::size_t{s.orig.back()}, p);
     if (!same) s.orig.push_back(keyed[i].index);
-    tri.vertex_map[keyed[i].index] = s.orig.back();
+    else s.merged.emplace_back(keyed[i].index, s.orig.back());
   }
+  std::sort(s.merged.begin(), s.merged.end());
   tri.duplicates = n - s.orig.size();
   reserve_huge(s.pts, 3 * s.orig.size());
   s.pts.resize(3 * s.orig.size());

@@ -5,6 +5,7 @@
 #include <atomic>
 #include <cstdint>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "dt3/triangulate.hpp"
@@ -35,6 +36,10 @@ struct DelaunayState {
   InsertionRule rule = InsertionRule::kCircumcenter;
   BigVector<double> pts;          // 3 per vertex: distinct points in space-filling-curve order
   BigVector<std::uint32_t> orig;  // per vertex: its input index
+  // (input index, input index kept for it) of each merged duplicate, in input order; the
+  // output builds tri.vertex_map from it, so that no per-input-point map lives beside the mesh
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> merged;
+  std::size_t inputs = 0;  // input points, duplicates included
   Predicates pred{kOrigin, kOrigin};  // replaced by the bounding box in set-up
   TetMesh mesh;
   std::vector<TetId> free_slots;    // dead slots to reuse, most recent last
@@ -73,7 +78,7 @@ struct DelaunayState {
 };
 
 // Set-up: validates, sorts and deduplicates the input, builds the first tetrahedron and its
-// four ghosts, and locates every other point. Fills tri.vertex_map / tri.duplicates.
+// four ghosts, and locates every other point. Fills s.merged and tri.duplicates.
 void setup_phase(DelaunayState& s, const double* xyz, std::size_t n, Triangulation& tri);
 
 // One insertion round; returns the number of points inserted. The new tets go to `touched`,
