@@ -1,4 +1,6 @@
 // cmd_triangulate.cpp - `dt3 triangulate POINTS [-o MESH.ele] [--threads N] [--stats FILE|-]`.
+#include <bit>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -41,6 +43,22 @@ void check_output(const std::string& path) {
     throw Error(ErrorCode::kIo, path + ": cannot write: it is a directory");
 }
 
+// A fingerprint of the points, to tell whether a second read of the file gave the same ones.
+std::uint64_t fingerprint(const std::vector<double>& xyz) {
+  std::uint64_t h = 0xcbf29ce484222325ull ^ xyz.size();
+  for (double x : xyz) h = (h ^ std::bit_cast<std::uint64_t>(x)) * 0x100000001b3ull;
+  return h;
+}
+
+// The points again, after input_done freed them: the file read a second time, refused if it
+// changed in between (the mesh was made from the first read).
+std::vector<double> read_again(const std::string& path, std::uint64_t print) {
+  std::vector<double> xyz = read_points(path);
+  if (fingerprint(xyz) != print)
+    throw Error(ErrorCode::kIo, path + ": changed while it was being triangulated; nothing written");
+  return xyz;
+}
+
 int run(const TriangulateArgs& a) {
   if (a.threads < 0 || a.threads > 1024)
     throw Error(ErrorCode::kUsage, "--threads must be in 0..1024 (0 = all cores)");
@@ -53,11 +71,20 @@ int run(const TriangulateArgs& a) {
   opt.threads = a.threads;
   opt.check = a.check;
   opt.kernel = a.kernel == "cavity" ? Kernel::kCavity : Kernel::kFlip;
-  Triangulation tri = triangulate(xyz.data(), xyz.size() / 3, opt);
+  // The points are not needed while the library works on its own sorted copy: they go when
+  // it says it is done with them, and come back from the file if they are to be written
+  // (not from a pipe or the like, which cannot be read twice).
+  const std::size_t n = xyz.size() / 3;
+  std::error_code ec;
+  const bool again = std::filesystem::is_regular_file(a.points, ec);
+  const std::uint64_t print = stem.empty() ? 0 : fingerprint(xyz);
+  if (stem.empty() || again) opt.input_done = [&xyz] { std::vector<double>().swap(xyz); };
+  Triangulation tri = triangulate(xyz.data(), n, opt);
   const Stats& st = tri.stats;
-  if (!stem.empty())
-    write_tetgen_mesh(stem, xyz.data(), xyz.size() / 3, tri.tets.data(), tri.neighbors.data(),
-                      tri.size());
+  if (!stem.empty()) {
+    if (xyz.empty()) xyz = read_again(a.points, print);
+    write_tetgen_mesh(stem, xyz.data(), n, tri.tets.data(), tri.neighbors.data(), tri.size());
+  }
   if (!a.stats.empty()) write_stats(a.stats, st);
   std::FILE* out = a.stats == "-" ? stderr : stdout;
   std::fprintf(out,

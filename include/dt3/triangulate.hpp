@@ -13,6 +13,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,11 @@ struct Options {
   InsertionRule rule = InsertionRule::kCircumcenter;  // the flip kernel's pick per tet
   bool record_rounds = true;              // keep per-round counts in Stats::rounds
   bool check = false;                     // run the mesh invariant check after every phase
+  // Called once, on the calling thread, as soon as the library has stopped reading xyz: at
+  // the end of set-up, which leaves a sorted copy to work on (not called if set-up throws). A
+  // caller that can fetch its points again may free them here, 24 bytes per point off the
+  // peak; the CLI does, and reads its file again if it has to write the points.
+  std::function<void()> input_done;
 };
 
 struct RoundStats {

@@ -274,6 +274,38 @@ TEST(Degenerate, TenPercentDuplicatesMapToFirstOccurrence) {
   for (std::uint32_t v : used) EXPECT_EQ(tri.vertex_map[v], v);
 }
 
+// The CLI frees its points in input_done: the library must not read them after it, with either
+// kernel, duplicates included (their map is built at the very end).
+TEST(InputDone, CalledOnceAndTheInputIsNotReadAfterIt) {
+  const std::vector<double> xyz = generate_points(Distribution::kDuplicates, test::scaled(20000), 7);
+  for (Kernel k : {Kernel::kCavity, Kernel::kFlip}) {
+    const Triangulation plain = run(xyz, 2, k);
+    std::vector<double> scratch = xyz;
+    int calls = 0;
+    Options opt;
+    opt.threads = 2;
+    opt.kernel = k;
+    opt.input_done = [&] {
+      ++calls;
+      std::fill(scratch.begin(), scratch.end(), std::nan(""));
+    };
+    const Triangulation tri = triangulate(scratch.data(), scratch.size() / 3, opt);
+    EXPECT_EQ(calls, 1);
+    EXPECT_EQ(tri.tets, plain.tets);
+    EXPECT_EQ(tri.neighbors, plain.neighbors);
+    EXPECT_EQ(tri.vertex_map, plain.vertex_map);
+  }
+}
+
+TEST(InputDone, NotCalledWhenSetUpFails) {
+  const std::vector<double> line = {0, 0, 0, 1, 1, 1, 2, 2, 2, 3, 3, 3, 4, 4, 4};
+  Options opt;
+  int calls = 0;
+  opt.input_done = [&] { ++calls; };
+  EXPECT_THROW(triangulate(line.data(), 5, opt), Error);
+  EXPECT_EQ(calls, 0);
+}
+
 TEST(Determinism, SameTetsForOneTwoFourThreads) {
   std::vector<double> xyz = generate_points(Distribution::kGrid, test::scaled(30000), 11);
   auto one = test::canonical_tets(run(xyz, 1).tets);
