@@ -143,4 +143,50 @@ bool activate_next_level(DelaunayState& s, bool locate_points) {
   return true;
 }
 
+VertexId LastBatch::nth(std::size_t k) const {
+  // free_below(x) = the vertices below x not inserted; the answer is the first x with
+  // free_below(x + 1) = k + 1.
+  auto free_below = [&](std::size_t x) {
+    return x - static_cast<std::size_t>(std::lower_bound(in.begin(), in.end(), x) - in.begin());
+  };
+  std::size_t lo = 0, hi = vertices;
+  while (lo < hi) {
+    const std::size_t mid = lo + (hi - lo) / 2;
+    if (free_below(mid + 1) >= k + 1) hi = mid;
+    else lo = mid + 1;
+  }
+  return static_cast<VertexId>(lo);
+}
+
+TetId LastBatch::start_of(VertexId v) const {
+  const auto j = std::lower_bound(in.begin(), in.end(), v) - in.begin();
+  return j == 0 ? before_all : tet[static_cast<std::size_t>(j - 1)];
+}
+
+LastBatch activate_last_level(DelaunayState& s) {
+  LastBatch b;
+  b.vertices = s.vertices();
+  {
+    const BigVector<TetId> vtet = tet_of_each_vertex(s);
+    TetId last = kNoVertexTet, first_known = kNoVertexTet;
+    for (VertexId v = 0; v < b.vertices; ++v) {
+      if (s.loc[v] != kInserted) continue;
+      if (vtet[v] != kNoVertexTet) last = vtet[v];
+      if (first_known == kNoVertexTet) first_known = last;
+      b.in.push_back(v);
+      b.tet.push_back(last);
+    }
+    for (TetId& t : b.tet) {  // (none in practice: every inserted vertex has a tet)
+      if (t != kNoVertexTet) break;
+      t = first_known;
+    }
+    b.before_all = first_known;
+  }
+  BigVector<TetId>().swap(s.loc);
+  BigVector<VertexId>().swap(s.pending);
+  BigVector<std::uint8_t>().swap(s.level);
+  s.active_level = 0;
+  return b;
+}
+
 }  // namespace dt3

@@ -17,4 +17,24 @@ void assign_levels(DelaunayState& s);
 // starting tet, near the vertex but not holding it (the cavity kernel walks from there).
 bool activate_next_level(DelaunayState& s, bool locate_points = true);
 
+// The last batch without a list or a location per vertex: it holds every vertex not yet
+// inserted, and each starts from the tet of the inserted vertex before it in curve order,
+// as activate_next_level() would give. At 1M points that is 1 MB instead of 7.5 (loc and
+// pending), at the moment the mesh grows to its full size.
+struct LastBatch {
+  BigVector<VertexId> in;   // the inserted vertices, by id
+  BigVector<TetId> tet;     // tet[j]: a tet of in[j] (or of the one before it, if it has none)
+  TetId before_all = 0;     // the start of the vertices before in[0]: the first known tet
+  std::size_t vertices = 0;
+  std::size_t size() const { return vertices - in.size(); }
+  // The k-th (from 0) vertex not inserted; k < size().
+  VertexId nth(std::size_t k) const;
+  // The start of vertex v (not inserted): the tet of the last inserted vertex before it.
+  TetId start_of(VertexId v) const;
+};
+
+// Activates the last level (s.active_level must be 1) as a LastBatch, and frees loc,
+// pending and level (loc comes back only for points the batch leaves).
+LastBatch activate_last_level(DelaunayState& s);
+
 }  // namespace dt3

@@ -42,7 +42,7 @@ namespace dt3 {
 namespace {
 
 constexpr TetId kNoTet = 0xFFFFFFFFu;
-constexpr TetId kNoStart = 0xFFFFFFFEu;  // in loc during a pass: no owned start tet (> kMaxTets)
+constexpr TetId kNoStart = 0xFFFFFFFEu;  // a point's start during a pass: no owned tet (> kMaxTets)
 static_assert(kNoStart > kMaxTets && kNoStart != kInserted);
 constexpr VertexId kInCavity = 0xFFFFFFFDu;  // vertex 0 of a tet in the cavity being built
 static_assert(kInCavity > kMaxVertices && kInCavity != kDeadVertex && kInCavity != kGhostVertex);
@@ -149,6 +149,7 @@ class alignas(64) CavityInserter {
     for (std::size_t j = next_; j < slots_.hi; ++j) out.push_back(slots_.at(j));
   }
 
+  const Share& range() const { return range_; }
   TetId hint = kNoTet;  // an owned live tet near the last insertion
   std::size_t sorted = 0;  // cavities paired by link_by_sort
 
@@ -431,23 +432,38 @@ void CavityInserter<Share>::link_by_sort(std::size_t nb) {
     throw Error(ErrorCode::kInternal, "cavity kernel: the cavity boundary is not closed");
 }
 
+// The points a pass left, in id order, each with a start: a tet near it (its run's last
+// insertion when it was stopped) or kNoStart; kInserted once a later pass puts it in.
+struct Stopped {
+  BigVector<VertexId> v;
+  BigVector<TetId> start;
+  std::size_t size() const { return v.size(); }
+  void add(VertexId x, TetId t) { v.push_back(x), start.push_back(t); }
+  // Drops the points put in, marking them in loc (unless the last batch freed it).
+  void keep_left(BigVector<TetId>& loc) {
+    std::size_t k = 0;
+    for (std::size_t j = 0; j < v.size(); ++j) {
+      if (start[j] != kInserted) v[k] = v[j], start[k++] = start[j];
+      else if (!loc.empty()) loc[v[j]] = kInserted;
+    }
+    v.resize(k), start.resize(k);
+  }
+};
+
 // The second pass: the points a run's border stopped lie along that border. Slabs across
 // it (cut at quantiles of the points' coordinate along their widest axis) insert most of them
-// in parallel; only those near where a slab border crosses a run border are left (returned,
-// in id order). loc[rest[j]]: a tet near rest[j] (its run's last insertion when it was
-// stopped), or kNoStart.
-BigVector<VertexId> slab_pass(DelaunayState& s, int parts, const BigVector<VertexId>& rest,
-                                CavityBatchStats& out) {
+// in parallel; only those near where a slab border crosses a run border are left in rest.
+void slab_pass(DelaunayState& s, int parts, Stopped& rest, CavityBatchStats& out) {
   const std::size_t m = rest.size();
   double lo[3], hi[3];
-  for (int a = 0; a < 3; ++a) lo[a] = hi[a] = s.point(rest[0])[a];
-  for (VertexId v : rest)
+  for (int a = 0; a < 3; ++a) lo[a] = hi[a] = s.point(rest.v[0])[a];
+  for (VertexId v : rest.v)
     for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], s.point(v)[a]), hi[a] = std::max(hi[a], s.point(v)[a]);
   int axis = 0;
   for (int a = 1; a < 3; ++a)
     if (hi[a] - lo[a] > hi[axis] - lo[axis]) axis = a;
   std::vector<double> x(m), cut(parts + 1);
-  for (std::size_t j = 0; j < m; ++j) x[j] = s.point(rest[j])[axis];
+  for (std::size_t j = 0; j < m; ++j) x[j] = s.point(rest.v[j])[axis];
   cut[0] = -std::numeric_limits<double>::infinity(), cut[parts] = std::numeric_limits<double>::infinity();
   for (int k = 1; k < parts; ++k) {
     std::nth_element(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(m * k / parts), x.end());
@@ -455,7 +471,7 @@ BigVector<VertexId> slab_pass(DelaunayState& s, int parts, const BigVector<Verte
   }
   std::vector<std::vector<std::size_t>> mine(parts);
   for (std::size_t j = 0; j < m; ++j) {
-    const double c = s.point(rest[j])[axis];
+    const double c = s.point(rest.v[j])[axis];
     mine[std::upper_bound(cut.begin() + 1, cut.end() - 1, c) - cut.begin() - 1].push_back(j);
   }
   std::vector<TetId> given;
@@ -472,27 +488,108 @@ BigVector<VertexId> slab_pass(DelaunayState& s, int parts, const BigVector<Verte
   // The start tets are checked before any thread writes, as in the first pass.
   parallel_tasks(s.rt, parts, [&](int k) {
     for (std::size_t j : mine[k]) {
-      TetId& t = s.loc[rest[j]];
+      TetId& t = rest.start[j];
       if (!(t < s.mesh.size() && !s.mesh.is_dead(t) && ins[k].owns(t))) t = kNoStart;
     }
   });
   parallel_tasks(s.rt, parts, [&](int k) {
     for (std::size_t j : mine[k]) {
-      TetId& t = s.loc[rest[j]];
-      if (ins[k].insert(rest[j], t == kNoStart ? kNoTet : t)) t = kInserted;
+      TetId& t = rest.start[j];
+      if (ins[k].insert(rest.v[j], t == kNoStart ? kNoTet : t)) t = kInserted;
     }
   });
   for (const auto& in : ins) in.release(s.free_slots), out.sorted += in.sorted;
-  BigVector<VertexId> left;
-  for (VertexId v : rest)
-    if (s.loc[v] != kInserted) left.push_back(v);
-  return left;
+  rest.keep_left(s.loc);
 }
+
+// The last pass: the points left go in one by one, one range holding everything, from the
+// last insertion of their own run (walks never leave the range now, so only slots can end
+// it). With one run these are the points its slots did not cover: insert_remaining() would
+// take them too, but its per-tet marks cost 4 bytes per tet (sphere shell, 1M points,
+// 1 thread: 508 points, peak 339 -> 286 MB).
+void serial_pass(DelaunayState& s, TetId hint, Stopped& rest, CavityBatchStats& out) {
+  std::vector<TetId> given;
+  CavityInserter<Range> all(s, Range{0, 0xFFFFFFF0u}, take_slots(s, 7 * rest.size() + kMargin, given));
+  for (std::size_t i = 0; i < rest.size(); ++i) {
+    const TetId t = rest.start[i];
+    const TetId st = t < s.mesh.size() && !s.mesh.is_dead(t) ? t : kNoTet;
+    if (all.hint == kNoTet && st == kNoTet) all.hint = hint;
+    if (all.insert(rest.v[i], st)) rest.start[i] = kInserted;
+  }
+  all.release(s.free_slots);
+  out.sorted += all.sorted;
+  rest.keep_left(s.loc);
+}
+
+// A batch's points for the first pass, from the pending list and loc (every batch but the
+// last), or from a LastBatch. Each run k visits its own in id order through visit(k, f),
+// which calls f(v, start) (start: kNoStart or a tet the run owned before any thread wrote).
+class BatchPoints {
+ public:
+  BatchPoints(DelaunayState& s, LastBatch* last) : s_(s), last_(last) {}
+  std::size_t size() const { return last_ ? last_->size() : s_.pending.size(); }
+  VertexId nth(std::size_t k) const { return last_ ? last_->nth(k) : s_.pending[k]; }
+
+  // Checks the start tets against the runs' ranges, before any thread writes.
+  void check_starts(const std::vector<CavityInserter<Range>>& ins, const std::vector<std::size_t>& b) {
+    const int parts = static_cast<int>(ins.size());
+    auto checked = [&](int k, TetId t) {
+      return t < s_.mesh.size() && !s_.mesh.is_dead(t) && ins[k].owns(t) ? t : kNoStart;
+    };
+    if (!last_) {
+      parallel_tasks(s_.rt, parts, [&](int k) {
+        for (std::size_t i = b[k]; i < b[k + 1]; ++i) s_.loc[s_.pending[i]] = checked(k, s_.loc[s_.pending[i]]);
+      });
+      return;
+    }
+    // The last batch: run k checks the starts of the inserted vertices in its range, and
+    // the one it enters with (read first: it may be the run before's to check).
+    entry_.resize(parts);
+    for (int k = 0; k < parts; ++k) entry_[k] = last_->start_of(lo(ins[k]));
+    parallel_tasks(s_.rt, parts, [&](int k) {
+      entry_[k] = checked(k, entry_[k]);
+      for (std::size_t j = first_in(ins[k]); j < last_->in.size() && last_->in[j] < hi(ins[k]); ++j)
+        last_->tet[j] = checked(k, last_->tet[j]);
+    });
+  }
+
+  template <class F>
+  void visit(int k, const CavityInserter<Range>& in, const std::vector<std::size_t>& b, F&& f) {
+    if (!last_) {
+      for (std::size_t i = b[k]; i < b[k + 1]; ++i) f(s_.pending[i], s_.loc[s_.pending[i]]);
+      return;
+    }
+    TetId start = entry_[k];
+    std::size_t j = first_in(in);
+    const VertexId end = hi(in);
+    for (VertexId v = lo(in); v < end; ++v) {
+      if (j < last_->in.size() && last_->in[j] == v) {
+        start = last_->tet[j++];
+        continue;
+      }
+      f(v, start);
+    }
+  }
+
+ private:
+  VertexId lo(const CavityInserter<Range>& in) const { return in.range().lo; }
+  VertexId hi(const CavityInserter<Range>& in) const {
+    return static_cast<VertexId>(std::min<std::size_t>(in.range().hi, s_.vertices()));
+  }
+  std::size_t first_in(const CavityInserter<Range>& in) const {
+    return static_cast<std::size_t>(std::lower_bound(last_->in.begin(), last_->in.end(), lo(in)) - last_->in.begin());
+  }
+
+  DelaunayState& s_;
+  LastBatch* last_;
+  std::vector<TetId> entry_;
+};
 
 }  // namespace
 
-CavityBatchStats insert_batch_by_cavity(DelaunayState& s) {
-  const std::size_t np = s.pending.size();
+CavityBatchStats insert_batch_by_cavity(DelaunayState& s, LastBatch* last) {
+  BatchPoints points(s, last);
+  const std::size_t np = points.size();
   if (np == 0) return {};
   const int parts = static_cast<int>(std::min<std::size_t>(s.rt.threads, np / 256 + 1));
   std::vector<std::size_t> b(parts + 1);
@@ -510,61 +607,46 @@ CavityBatchStats insert_batch_by_cavity(DelaunayState& s) {
   std::vector<CavityInserter<Range>> ins;
   ins.reserve(parts);
   for (int k = 0; k < parts; ++k) {
-    Range r{k == 0 ? 0 : s.pending[b[k]], k + 1 == parts ? 0xFFFFFFF0u : s.pending[b[k + 1]]};
+    Range r{k == 0 ? 0 : points.nth(b[k]), k + 1 == parts ? 0xFFFFFFF0u : points.nth(b[k + 1])};
     SlotBlock part = all_slots;
     part.lo = first[k], part.hi = first[k + 1];
     ins.emplace_back(s, r, part);
   }
-  // loc holds each point's start: its located tet, kept only if its run owns it (checked
-  // before any thread writes, since another run may rewrite a tet it does not own); then
-  // kInserted, or a tet near the point for the second pass.
+  // Each point starts from its start tet, kept only if its run owns it (checked before any
+  // thread writes, since another run may rewrite a tet it does not own); the points a run
+  // stops are kept, in id order, with a tet near them for the second pass.
+  points.check_starts(ins, b);
+  std::vector<Stopped> stopped(parts);
   parallel_tasks(s.rt, parts, [&](int k) {
-    for (std::size_t i = b[k]; i < b[k + 1]; ++i) {
-      TetId& t = s.loc[s.pending[i]];
-      if (!(t < s.mesh.size() && !s.mesh.is_dead(t) && ins[k].owns(t))) t = kNoStart;
-    }
+    points.visit(k, ins[k], b, [&](VertexId v, TetId t) {
+      if (ins[k].insert(v, t == kNoStart ? kNoTet : t)) {
+        if (!last) s.loc[v] = kInserted;
+      } else {
+        stopped[k].add(v, ins[k].hint == kNoTet ? kNoStart : ins[k].hint);
+      }
+    });
   });
-  parallel_tasks(s.rt, parts, [&](int k) {
-    for (std::size_t i = b[k]; i < b[k + 1]; ++i) {
-      TetId& t = s.loc[s.pending[i]];
-      const bool in = ins[k].insert(s.pending[i], t == kNoStart ? kNoTet : t);
-      t = in ? kInserted : ins[k].hint == kNoTet ? kNoStart : ins[k].hint;
-    }
-  });
-  BigVector<VertexId> rest;
-  for (VertexId v : s.pending)
-    if (s.loc[v] != kInserted) rest.push_back(v);
-  // Freed now, not at the swap below: the mesh is at its largest from here on (1M points,
-  // last batch: the peak 3.3 MiB lower).
+  Stopped rest = std::move(stopped[0]);
+  for (int k = 1; k < parts; ++k) {
+    rest.v.insert(rest.v.end(), stopped[k].v.begin(), stopped[k].v.end());
+    rest.start.insert(rest.start.end(), stopped[k].start.begin(), stopped[k].start.end());
+    stopped[k] = Stopped();
+  }
+  // Freed now: the mesh is at its largest from here on.
   BigVector<VertexId>().swap(s.pending);
   CavityBatchStats out;
   for (const auto& in : ins) in.release(s.free_slots), out.sorted += in.sorted;
   if (parts > 1 && rest.size() >= 64 * std::size_t(parts)) {
     out.slab = rest.size();
-    rest = slab_pass(s, parts, rest, out);
+    slab_pass(s, parts, rest, out);
   }
   out.serial = rest.size();
-  if (!rest.empty()) {
-    // The points left go in one by one, one range holding everything, from the last
-    // insertion of their own run (walks never leave the range now, so only slots can end it).
-    // With one run these are the points its slots did not cover: insert_remaining() would
-    // take them too, but its per-tet marks cost 4 bytes per tet (sphere shell, 1M points,
-    // 1 thread: 508 points, peak 339 -> 286 MB).
-    std::vector<TetId> given_serial;
-    CavityInserter<Range> all(s, Range{0, 0xFFFFFFF0u}, take_slots(s, 7 * rest.size() + kMargin, given_serial));
-    BigVector<VertexId> left;
-    for (std::size_t i = 0; i < rest.size(); ++i) {
-      const TetId t = s.loc[rest[i]];
-      const TetId st = t < s.mesh.size() && !s.mesh.is_dead(t) ? t : kNoTet;
-      if (all.hint == kNoTet && st == kNoTet) all.hint = ins[0].hint;
-      if (all.insert(rest[i], st)) s.loc[rest[i]] = kInserted;
-      else left.push_back(rest[i]);
-    }
-    all.release(s.free_slots);
-    out.sorted += all.sorted;
-    rest.swap(left);
-  }
-  s.pending.swap(rest);
+  if (rest.size() != 0) serial_pass(s, ins[0].hint, rest, out);
+  // What is left goes to insert_remaining() with its start in loc (recreated if the last
+  // batch freed it).
+  if (rest.size() != 0 && s.loc.empty()) s.loc.assign(s.vertices(), kInserted);
+  for (std::size_t i = 0; i < rest.size(); ++i) s.loc[rest.v[i]] = rest.start[i];
+  s.pending.swap(rest.v);
   insert_remaining(s);  // whatever the slots did not cover (none, in practice)
   // The net tets per point of this batch, for the next one's slots, with a little over: the
   // rate changes little from batch to batch (measured at 1M points, the three parallel

@@ -1,6 +1,7 @@
 // cavity_parallel.hpp - the cavity kernel (Bowyer-Watson insertion in parallel ranges).
 #pragma once
 
+#include "phases/batches.hpp"
 #include "phases/state.hpp"
 
 namespace dt3 {
@@ -11,8 +12,9 @@ struct CavityBatchStats {
   std::size_t sorted = 0;  // cavities too big for the pairing table, paired by a sort
 };
 
-// Inserts every pending point (one batch, sorted by id, each with a located tet) into a mesh
-// that is exactly Delaunay, which it stays; pending is empty afterwards.
-CavityBatchStats insert_batch_by_cavity(DelaunayState& s);
+// Inserts every pending point (one batch, sorted by id, each with a start tet in loc), or
+// with `last` every point of the last batch, into a mesh that is exactly Delaunay, which it
+// stays; pending is empty afterwards.
+CavityBatchStats insert_batch_by_cavity(DelaunayState& s, LastBatch* last = nullptr);
 
 }  // namespace dt3

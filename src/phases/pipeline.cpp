@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <optional>
 
 #include "dt3/error.hpp"
 #include "dt3/triangulate.hpp"
@@ -159,15 +160,17 @@ void cavity_batches(DelaunayState& s, const Options& opt, Stats& st) {
   auto t0 = Clock::now();
   st.first_batch = insert_remaining(s);
   st.seconds_insert += since(t0);
-  for (;;) {
+  while (s.active_level > 0) {
     auto ta = Clock::now();
-    if (!activate_next_level(s, false)) break;
-    if (s.active_level == 0) BigVector<std::uint8_t>().swap(s.level);  // the last batch
+    // The last batch keeps no list or location per point (batches.hpp).
+    std::optional<LastBatch> last;
+    if (s.active_level == 1) last = activate_last_level(s);
+    else activate_next_level(s, false);
     st.seconds_insert += since(ta);
     auto ti = Clock::now();
     RoundStats rs;
-    rs.inserted = s.pending.size();
-    const CavityBatchStats cb = insert_batch_by_cavity(s);
+    rs.inserted = last ? last->size() : s.pending.size();
+    const CavityBatchStats cb = insert_batch_by_cavity(s, last ? &*last : nullptr);
     st.cavity_slab += cb.slab;
     st.cavity_serial += cb.serial;
     st.cavity_sorted += cb.sorted;

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <set>
 
 #include "dt3/error.hpp"
@@ -194,9 +195,12 @@ static void run_out_of_slots(int threads) {
   assign_levels(s);
   insert_remaining(s);
   std::size_t slab = 0, serial = 0;
-  while (activate_next_level(s, false)) {
+  while (s.active_level > 0) {  // as the pipeline runs them, the last batch by LastBatch
+    std::optional<LastBatch> last;
+    if (s.active_level == 1) last = activate_last_level(s);
+    else activate_next_level(s, false);
     s.cavity_rate = 1.0;
-    const CavityBatchStats b = insert_batch_by_cavity(s);
+    const CavityBatchStats b = insert_batch_by_cavity(s, last ? &*last : nullptr);
     slab += b.slab, serial += b.serial;
     ASSERT_TRUE(s.pending.empty());
     ASSERT_EQ(check_mesh(s.mesh, s.pts.data()), "");
@@ -235,6 +239,22 @@ TEST(Degenerate, GridCoplanarQuadsFlip44) {
 // and a round inserts such a point only with its whole patch of hull facets: the hull lagged
 // behind the interior, and 100K points took 115 rounds (1.4M: 146 rounds, 17 s). Hull seeds
 // in the first batch, inserted by cavity, keep it up: 26 rounds.
+// The last batch's points without a list: vertices 2, 3 and 7 of 10 inserted.
+TEST(Batches, LastBatchNumbersTheFreeVerticesAndTheirStarts) {
+  LastBatch b;
+  b.vertices = 10;
+  b.in = {2, 3, 7};
+  b.tet = {20, 30, 70};
+  b.before_all = 5;
+  ASSERT_EQ(b.size(), 7u);
+  const VertexId free[7] = {0, 1, 4, 5, 6, 8, 9};
+  const TetId start[7] = {5, 5, 30, 30, 30, 70, 70};
+  for (std::size_t k = 0; k < 7; ++k) {
+    EXPECT_EQ(b.nth(k), free[k]) << k;
+    EXPECT_EQ(b.start_of(free[k]), start[k]) << k;
+  }
+}
+
 TEST(Batches, SphereShellHullSeedsKeepTheRoundsFew) {
   std::vector<double> xyz = generate_points(Distribution::kSphere, test::scaled(100000), 7);
   Triangulation tri = run_flip(xyz);
