@@ -1,0 +1,308 @@
+// cavity_inserter.cpp - see cavity_inserter.hpp.
+//
+//        cavity (tets whose circumsphere holds v)        new tets: one per boundary facet
+//            b ------- c                                     b ------- c
+//           / \  t1   / \                                   / \       / \  (in 2D)
+//          /   \     /   \           ------->              /   \  v  /   \ .
+//         a --- d ----- e                                 a --- d ----- e
+//   boundary facet (a,b,d) of t1 -> tet (a,b,d) + v; its neighbour across it is kept.
+#include "phases/cavity_inserter.hpp"
+
+#include <algorithm>
+
+#include "dt3/error.hpp"
+#include "phases/conflict.hpp"
+
+namespace dt3::cavity {
+
+namespace {
+
+// kOtherTwo[f][g]: the two local vertices other than f and g (f != g).
+constexpr int kOtherTwo[4][4][2] = {
+    {{0, 0}, {2, 3}, {1, 3}, {1, 2}},
+    {{2, 3}, {0, 0}, {0, 3}, {0, 2}},
+    {{1, 3}, {0, 3}, {0, 0}, {0, 1}},
+    {{1, 2}, {0, 2}, {0, 1}, {0, 0}}};
+
+// kFacetEdges[f][j] for the new tet on boundary facet f (its vertex f is the new point):
+// facet g = kFacetVertex[f][j] of it holds the new point and the boundary edge of the two
+// vertices other than f and g, given here as the bit shifts of their ids in made_ids_.
+struct FacetEdge {
+  int g, shift_a, shift_b;
+};
+constexpr std::array<std::array<FacetEdge, 3>, 4> facet_edges() {
+  std::array<std::array<FacetEdge, 3>, 4> t{};
+  for (int f = 0; f < 4; ++f)
+    for (int j = 0; j < 3; ++j) {
+      const int g = kFacetVertex[f][j];
+      t[f][j] = {g, 8 * kOtherTwo[f][g][0], 8 * kOtherTwo[f][g][1]};
+    }
+  return t;
+}
+constexpr auto kFacetEdges = facet_edges();
+
+}  // namespace
+
+SlotBlock take_slots(DelaunayState& s, std::size_t need, std::vector<TetId>& given) {
+  const std::size_t n = std::min(need, s.free_slots.size());
+  given.assign(s.free_slots.end() - static_cast<std::ptrdiff_t>(n), s.free_slots.end());
+  s.free_slots.resize(s.free_slots.size() - n);
+  const TetId fresh = need > n ? s.grow(need - n) : static_cast<TetId>(s.mesh.size());
+  return {given.data(), n, fresh, 0, need};
+}
+
+template <class Share>
+bool CavityInserter<Share>::insert(VertexId v, TetId start) {
+  const double* q = s_.point(v);
+  TetId t = hint == kNoTet ? kNoTet : walk(hint, q);
+  // start was owned when the batch began, so it is this thread's: still owned, or a slot
+  // this thread killed (dead) and maybe reused
+  if (t == kNoTet && start != kNoTet && !s_.mesh.is_dead(start) && owns(start)) t = walk(start, q);
+  if (t == kNoTet || !grow(t, q)) return false;
+  if (!have_slots()) {  // the cavity is marked: undo that, or the next grow reads markers
+    unmark();
+    return false;
+  }
+  fill(v);
+  return true;
+}
+// Visibility walk, stochastic as cavity.cpp's (a hash picks where the facets' order starts,
+// so it cannot cycle), stopping with kNoTet at the first tet it does not own. t must be owned.
+template <class Share>
+TetId CavityInserter<Share>::walk(TetId t, const double* q) const {
+  const TetMesh& m = s_.mesh;
+  const double* pts = s_.pts.data();
+  std::uint64_t h = 0x9E3779B97F4A7C15ull ^ t;
+  int from = -1;
+  for (std::uint32_t step = 0; step < (1u << 16); ++step) {
+    const int g = m.ghost_slot(t);
+    FacetRef next;
+    if (g >= 0) {
+      if (orient_replaced(m, pts, s_.pred, t, g, q) == Sign::kPositive) return t;
+      next = m.neighbor(t, g);
+    } else {
+      // The facets in an order that starts at a hashed one; the walk leaves by the first
+      // that q is beyond (on average fewer tests than finding all of them first).
+      h ^= h << 13, h ^= h >> 7, h ^= h << 17;
+      int exit = -1;
+      for (int j = 0, i = static_cast<int>(h & 3); j < 4; ++j, i = (i + 1) & 3)
+        if (i != from && orient_replaced(m, pts, s_.pred, t, i, q) == Sign::kNegative) {
+          exit = i;
+          break;
+        }
+      if (exit < 0) return t;  // q inside or on the boundary: t is in conflict with it either way
+      next = m.neighbor(t, exit);
+    }
+    t = ref_tet(next);
+    from = g >= 0 ? -1 : ref_facet(next);
+    if (!owns(t)) return kNoTet;
+  }
+  return kNoTet;
+}
+
+// The tets in conflict with q, from start; false at the first one not owned. A cavity tet is
+// marked in its own record: its vertex 0 is swapped for kInCavity (kept in saved_), so the
+// test costs no access besides the record that in_conflict() reads anyway (a byte array cost
+// a cache miss of its own; a search of the list, a fifth of this function). Only owned tets
+// are marked, and no other thread reads them (see the top); unmark() puts the vertex back.
+template <class Share>
+bool CavityInserter<Share>::grow(TetId start, const double* q) {
+  TetMesh& m = s_.mesh;
+  // cav_ holds 4 u + the facet of u that faces the tet it was reached from, which is in the
+  // cavity already and so is not looked at again (the start has none: all four are). The
+  // counts live in locals, the buffers only grow: push_back's bookkeeping was a tenth of
+  // this function.
+  std::size_t nc = 0, nb = 0;
+  auto add = [&](TetId u, int back) {
+    if (nc == cav_.size()) cav_.resize(2 * nc + 64), saved_.resize(2 * nc + 64);
+    cav_[nc] = make_ref(u, back);
+    saved_[nc++] = m.vertex(u, 0);
+    m.tet(u)[0] = kInCavity;
+  };
+  auto visit = [&](TetId t, int f) {  // false: a conflicting tet this thread does not own
+    const FacetRef r = m.neighbor(t, f);
+    const TetId u = ref_tet(r);
+    if (m.vertex(u, 0) == kInCavity) return true;
+    if (!conflict(u, q)) {
+      if (nb == bnd_.size()) bnd_.resize(2 * nb + 64);
+      bnd_[nb++] = make_ref(t, f);
+      return true;
+    }
+    if (!owns(u)) return false;
+    add(u, ref_facet(r));
+    return true;
+  };
+  add(start, 0);
+  bool ok = visit(start, 0);
+  for (int f = 1; f < 4 && ok; ++f) ok = visit(start, f);
+  for (std::size_t i = 1; i < nc && ok; ++i) {
+    const TetId t = ref_tet(cav_[i]);
+    const int* other = kFacetVertex[ref_facet(cav_[i])];  // the three facets but the back one
+    ok = visit(t, other[0]) && visit(t, other[1]) && visit(t, other[2]);
+  }
+  n_cav_ = nc, n_bnd_ = nb;
+  if (!ok) unmark();
+  return ok;
+}
+
+// in_conflict(), minding the marks: a ghost whose hull plane holds q answers as the real tet
+// behind it, which may be in this cavity, marked (it is then in conflict). That tet has at
+// least two vertices in this thread's share, so no other thread marks or writes it.
+template <class Share>
+bool CavityInserter<Share>::conflict(TetId u, const double* q) const {
+  const TetMesh& m = s_.mesh;
+  const int g = m.ghost_slot(u);
+  if (g >= 0) {
+    const Sign o = orient_replaced(m, s_.pts.data(), s_.pred, u, g, q);
+    if (o != Sign::kZero) return o == Sign::kPositive;
+    if (m.vertex(ref_tet(m.neighbor(u, g)), 0) == kInCavity) return true;
+  }
+  return in_conflict(m, s_.pts.data(), s_.pred, u, q);
+}
+
+template <class Share>
+void CavityInserter<Share>::unmark() {
+  for (std::size_t i = 0; i < n_cav_; ++i) s_.mesh.tet(ref_tet(cav_[i]))[0] = saved_[i];
+}
+
+// Boundary vertex x gets a small local id (its byte in s.vertex_mark, 0 = none; only the
+// owning thread ever writes a vertex's byte, as all of a cavity's vertices lie in its share;
+// the infinite vertex's id is kept per inserter). 0 when there are too many for the table.
+template <class Share>
+std::uint8_t CavityInserter<Share>::number(std::uint8_t* mark, VertexId x) {
+  std::uint8_t& id = x == kGhostVertex ? ghost_id_ : mark[x];
+  // Without a branch (whether x is new to this cavity was a tenth of the mispredictions): x
+  // is written to the list always and kept only when it gets an id.
+  const std::uint32_t old = id, fresh = std::uint32_t{old == 0} & std::uint32_t{n_named_ + 1 < kIds};
+  named_[n_named_] = x;
+  n_named_ += fresh;
+  id = static_cast<std::uint8_t>(old | (n_named_ & (0u - fresh)));
+  return id;
+}
+
+// Each edge of the cavity's boundary is held by exactly two new facets. They meet in a table
+// indexed by the edge's two local ids, which they leave empty again (a hash of the vertex
+// ids cost half of fill(); turning around each edge through the cavity cost more still).
+// Without branches, by masks: which id is the smaller, and whether a facet comes first or
+// second, are coin tosses (they were a third of the kernel's mispredicted branches). The
+// first facet's link is written as kNoFacet; its pair, coming second, overwrites it.
+template <class Share>
+void CavityInserter<Share>::link_pair(FacetRef r, std::uint8_t i, std::uint8_t j) {
+  const std::uint32_t a = i, b = j, lower = a ^ ((a ^ b) & (0u - std::uint32_t{b < a}));
+  FacetRef& e = pairs_[std::size_t{lower} * kIds + (a ^ b ^ lower)];
+  const FacetRef old = e;
+  const std::uint32_t second = 0u - std::uint32_t{old != kNoFacet};  // all ones or zero
+  s_.mesh.link_at((old & second) | (r & ~second)) = r;  // old's link, or r's own ...
+  s_.mesh.link_at(r) = old;                             // ... then overwritten
+  e = r | second;  // kNoFacet is all ones
+  linked_ += second & 1;
+}
+
+// One new tet per boundary facet (the cavity tet behind it with its far vertex replaced by
+// v), linked to the outer neighbour and, across the edges of the boundary, to each other;
+// the cavity's slots are freed only afterwards, for the next insertions.
+template <class Share>
+void CavityInserter<Share>::fill(VertexId v) {
+  TetMesh& m = s_.mesh;
+  unmark();  // the cavity tets' vertices are read below; they are killed at the end
+  if (make_tets(v)) link_by_ids(n_bnd_);
+  else link_by_sort(n_bnd_);
+  for (std::size_t k = 0; k < n_named_; ++k)
+    if (named_[k] != kGhostVertex) s_.vertex_mark[named_[k]] = 0;
+  n_named_ = 0;
+  ghost_id_ = 0;
+  for (std::size_t i = 0; i < n_cav_; ++i) {
+    const TetId c = ref_tet(cav_[i]);
+    m.kill(c);
+    free_.push_back(c);
+  }
+  hint = made_[0];
+}
+
+// The new tets, each linked to its outer neighbour, with the local ids of their boundary
+// vertices (made_ids_); false when the ids ran out.
+template <class Share>
+bool CavityInserter<Share>::make_tets(VertexId v) {
+  TetMesh& m = s_.mesh;
+  const std::size_t nb = n_bnd_;
+  bool small = true;
+  made_.resize(nb);
+  made_ids_.resize(nb);
+  // Base pointers in locals: the marks are bytes, and a byte store may alias any member, so
+  // through s_ and this every access would reload them.
+  std::uint8_t* const mark = s_.vertex_mark.data();
+  const FacetRef* const bnd = bnd_.data();
+  TetId* const made = made_.data();
+  std::uint32_t* const made_ids = made_ids_.data();
+  const double* const q = s_.point(v);
+  for (std::size_t i = 0; i < nb; ++i) {
+    const TetId t = ref_tet(bnd[i]);
+    const int f = ref_facet(bnd[i]);
+    // Insurance against a cavity that is not star-shaped (a bug, never the input: exact
+    // predicates make the conflict region star-shaped): a real tet the point cannot see
+    // would come out flat or inverted. Only with Options::check and in debug builds: it
+    // cost 6% of the insertion time (400K points, 1 thread, minimums of 11 runs).
+    if (s_.check_cavities) {
+      const int g = m.ghost_slot(t);
+      if ((g < 0 || g == f) && orient_replaced(m, s_.pts.data(), s_.pred, t, f, q) != Sign::kPositive)
+        throw Error(ErrorCode::kInternal, "cavity kernel: a new tet would not be positive");
+    }
+    const TetId n = take_slot();
+    VertexId w[4];
+    std::copy_n(m.tet(t), 4, w);
+    const FacetRef out = m.neighbor(t, f);
+    std::uint32_t ids = 0;  // the local id of each vertex of the new tet but v, a byte each
+    for (int k : kFacetVertex[f]) {  // (a table, not a test of k == f: that one mispredicts)
+      const std::uint8_t id = number(mark, w[k]);
+      small = small && id != 0;
+      ids |= std::uint32_t{id} << (8 * k);
+    }
+    w[f] = v;
+    m.set_tet(n, w[0], w[1], w[2], w[3]);
+    m.link(make_ref(n, f), out);
+    made[i] = n;
+    made_ids[i] = ids;
+  }
+  return small;
+}
+
+// Pairs the new tets' facets through v across the boundary edges, by the edges' local ids.
+template <class Share>
+void CavityInserter<Share>::link_by_ids(std::size_t nb) {
+  linked_ = 0;
+  for (std::size_t i = 0; i < nb; ++i) {
+    const int f = ref_facet(bnd_[i]);
+    const std::uint32_t ids = made_ids_[i];
+    for (const FacetEdge& e : kFacetEdges[f])  // a table: a test of g == f mispredicts
+      link_pair(make_ref(made_[i], e.g), static_cast<std::uint8_t>(ids >> e.shift_a),
+                static_cast<std::uint8_t>(ids >> e.shift_b));
+  }
+  if (2 * linked_ != 3 * nb)  // an unpaired facet would also be left in the table
+    throw Error(ErrorCode::kInternal, "cavity kernel: the cavity boundary is not closed");
+}
+
+// The pairing for a boundary with more vertices than the table has ids (rare: large cavities
+// of co-spherical points): sort the facets by edge.
+template <class Share>
+void CavityInserter<Share>::link_by_sort(std::size_t nb) {
+  TetMesh& m = s_.mesh;
+  ++sorted;
+  edges_.clear();
+  for (std::size_t i = 0; i < nb; ++i) {
+    const int f = ref_facet(bnd_[i]);
+    const VertexId* w = m.tet(made_[i]);
+    for (int g = 0; g < 4; ++g) {
+      if (g == f) continue;
+      edges_.push_back({edge_key(w[kOtherTwo[f][g][0]], w[kOtherTwo[f][g][1]]), make_ref(made_[i], g)});
+    }
+  }
+  if (!link_edge_pairs(m, edges_))
+    throw Error(ErrorCode::kInternal, "cavity kernel: the cavity boundary is not closed");
+}
+
+// The points a pass left, in id order, each with a start: a tet near it (its run's last
+
+template class CavityInserter<Range>;
+template class CavityInserter<Slab>;
+
+}  // namespace dt3::cavity

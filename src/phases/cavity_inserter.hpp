@@ -1,0 +1,133 @@
+// cavity_inserter.hpp - one thread's Bowyer-Watson insertion inside its share of the
+// vertices, for the cavity kernel (cavity_parallel.cpp has the passes and the argument why
+// threads never touch a common tet).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include "phases/state.hpp"
+
+namespace dt3::cavity {
+
+constexpr TetId kNoTet = 0xFFFFFFFFu;
+constexpr TetId kNoStart = 0xFFFFFFFEu;  // a point's start during a pass: no owned tet (> kMaxTets)
+static_assert(kNoStart > kMaxTets && kNoStart != kInserted);
+constexpr VertexId kInCavity = 0xFFFFFFFDu;  // vertex 0 of a tet in the cavity being built
+static_assert(kInCavity > kMaxVertices && kInCavity != kDeadVertex && kInCavity != kGhostVertex);
+constexpr std::size_t kMargin = 4096;
+
+// A thread's share of the vertices (the infinite vertex is in every share): a run of ids.
+struct Range {
+  VertexId lo, hi;
+  bool has(VertexId v) const { return v == kGhostVertex || (v >= lo && v < hi); }
+};
+
+// ... or a slab lo <= x[axis] < hi, for the second pass over the points a run's border
+// stopped: they lie along that border, and slabs across it cut it into pieces.
+struct Slab {
+  const double* pts;
+  int axis;
+  double lo, hi;
+  bool has(VertexId v) const {
+    if (v == kGhostVertex) return true;
+    const double x = pts[3 * std::size_t{v} + axis];
+    return x >= lo && x < hi;
+  }
+};
+
+// Slots [lo, hi) of a batch's slot sequence: the dead slots it was given, then fresh ones
+// from `fresh` on (one contiguous block, so no list of them is ever built).
+struct SlotBlock {
+  const TetId* given;
+  std::size_t n_given;
+  TetId fresh;
+  std::size_t lo, hi;
+  TetId at(std::size_t j) const {
+    return j < n_given ? given[j] : fresh + static_cast<TetId>(j - n_given);
+  }
+};
+
+// The slot sequence for `need` new tets, cut into parts: first the dead slots on the free
+// list (handed over in `given`), then a fresh block at the end of the mesh.
+SlotBlock take_slots(DelaunayState& s, std::size_t need, std::vector<TetId>& given);
+
+// One per thread. Cache-line aligned: its members change at every insertion, and two of them
+// side by side in a vector shared a line (measured: 1M, 2 threads, 2.50 -> 2.15 s insertion).
+template <class Share>
+class alignas(64) CavityInserter {
+ public:
+  CavityInserter(DelaunayState& s, Share r, SlotBlock slots)
+      : s_(s), range_(r), slots_(slots), next_(slots.lo) {}
+
+  bool owns(TetId t) const {
+    const VertexId* v = s_.mesh.tet(t);
+    return range_.has(v[0]) && range_.has(v[1]) && range_.has(v[2]) && range_.has(v[3]);
+  }
+
+  // Inserts v, walking from the hint or else from `start` (an owned tet, or kNoTet); false
+  // (and nothing written) when the walks or the cavity leave the range, or slots run out.
+  bool insert(VertexId v, TetId start);
+
+  // Slots not used: dead, for the serial pass and later batches.
+  void release(std::vector<TetId>& out) const {
+    out.insert(out.end(), free_.begin(), free_.end());
+    for (std::size_t j = next_; j < slots_.hi; ++j) out.push_back(slots_.at(j));
+  }
+
+  const Share& range() const { return range_; }
+  TetId hint = kNoTet;  // an owned live tet near the last insertion
+  std::size_t sorted = 0;  // cavities paired by link_by_sort
+
+ private:
+  TetId walk(TetId t, const double* q) const;
+  bool grow(TetId start, const double* q);
+  void unmark();
+  bool conflict(TetId u, const double* q) const;
+  // The new tets go into fresh slots (the cavity's are freed only after), so all nb are needed.
+  bool have_slots() const { return free_.size() + (slots_.hi - next_) >= n_bnd_; }
+  TetId take_slot() {
+    if (!free_.empty()) {
+      TetId t = free_.back();
+      free_.pop_back();
+      return t;
+    }
+    return slots_.at(next_++);
+  }
+  void fill(VertexId v);
+  bool make_tets(VertexId v);
+  void link_by_ids(std::size_t nb);
+  std::uint8_t number(std::uint8_t* mark, VertexId x);  // 0: no id left
+  void link_pair(FacetRef r, std::uint8_t i, std::uint8_t j);
+  void link_by_sort(std::size_t nb);
+
+  static constexpr std::size_t kIds = 128;  // local ids of boundary vertices, 1..kIds-1
+  std::vector<FacetRef> pairs_ = std::vector<FacetRef>(kIds * kIds, kNoFacet);
+  std::array<VertexId, kIds> named_;  // the vertices with an id, n_named_ of them
+  std::size_t n_named_ = 0;
+  std::vector<std::uint32_t> made_ids_;  // per new tet: its vertices' local ids (bytes; v's is 0)
+  std::uint8_t ghost_id_ = 0;
+  std::size_t linked_ = 0;
+  std::vector<std::pair<std::uint64_t, FacetRef>> edges_;
+
+  DelaunayState& s_;
+  Share range_;
+  SlotBlock slots_;
+  std::size_t next_;
+  std::vector<TetId> free_, made_;
+  // The cavity of the last grow(): its tets (cav_, see there) with the vertex 0 each had
+  // while kInCavity held its place (saved_), and its boundary facets (bnd_), n_cav_ and n_bnd_
+  // of each (the buffers are longer).
+  std::vector<FacetRef> cav_;
+  std::vector<VertexId> saved_;
+  std::vector<FacetRef> bnd_;
+  std::size_t n_cav_ = 0, n_bnd_ = 0;
+};
+
+
+extern template class CavityInserter<Range>;
+extern template class CavityInserter<Slab>;
+
+}  // namespace dt3::cavity
