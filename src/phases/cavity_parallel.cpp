@@ -64,21 +64,27 @@ void slab_pass(DelaunayState& s, int parts, Stopped& rest, CavityBatchStats& out
   int axis = 0;
   for (int a = 1; a < 3; ++a)
     if (hi[a] - lo[a] > hi[axis] - lo[axis]) axis = a;
-  std::vector<double> x(m), cut(parts + 1);
-  for (std::size_t j = 0; j < m; ++j) x[j] = s.point(rest.v[j])[axis];
-  cut[0] = -std::numeric_limits<double>::infinity(), cut[parts] = std::numeric_limits<double>::infinity();
-  for (int k = 1; k < parts; ++k) {
-    std::nth_element(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(m * k / parts), x.end());
-    cut[k] = x[m * k / parts];
+  std::vector<double> cut(parts + 1);
+  {  // (freed before the slots are taken: the mesh is at its largest from here on)
+    std::vector<double> x(m);
+    for (std::size_t j = 0; j < m; ++j) x[j] = s.point(rest.v[j])[axis];
+    cut[0] = -std::numeric_limits<double>::infinity(), cut[parts] = std::numeric_limits<double>::infinity();
+    for (int k = 1; k < parts; ++k) {
+      std::nth_element(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(m * k / parts), x.end());
+      cut[k] = x[m * k / parts];
+    }
   }
-  std::vector<std::vector<std::size_t>> mine(parts);
+  std::vector<std::vector<std::uint32_t>> mine(parts);  // (m < 2^32: these are vertices)
   for (std::size_t j = 0; j < m; ++j) {
     const double c = s.point(rest.v[j])[axis];
-    mine[std::upper_bound(cut.begin() + 1, cut.end() - 1, c) - cut.begin() - 1].push_back(j);
+    mine[std::upper_bound(cut.begin() + 1, cut.end() - 1, c) - cut.begin() - 1].push_back(static_cast<std::uint32_t>(j));
   }
+  // Slots at the batch's rate, as in the first pass (the points the slabs' slots do not
+  // cover go to the serial pass); 7 per point left 0.25 per point dead.
   std::vector<TetId> given;
   std::vector<std::size_t> first(parts + 1, 0);
-  for (int k = 0; k < parts; ++k) first[k + 1] = first[k] + 7 * mine[k].size() + kMargin;
+  for (int k = 0; k < parts; ++k)
+    first[k + 1] = first[k] + static_cast<std::size_t>(s.cavity_rate * double(mine[k].size())) + kMargin;
   const SlotBlock all_slots = take_slots(s, first[parts], given);
   std::vector<CavityInserter<Slab>> ins;
   ins.reserve(parts);
@@ -89,13 +95,13 @@ void slab_pass(DelaunayState& s, int parts, Stopped& rest, CavityBatchStats& out
   }
   // The start tets are checked before any thread writes, as in the first pass.
   parallel_tasks(s.rt, parts, [&](int k) {
-    for (std::size_t j : mine[k]) {
+    for (std::uint32_t j : mine[k]) {
       TetId& t = rest.start[j];
       if (!(t < s.mesh.size() && !s.mesh.is_dead(t) && ins[k].owns(t))) t = kNoStart;
     }
   });
   parallel_tasks(s.rt, parts, [&](int k) {
-    for (std::size_t j : mine[k]) {
+    for (std::uint32_t j : mine[k]) {
       TetId& t = rest.start[j];
       if (ins[k].insert(rest.v[j], t == kNoStart ? kNoTet : t)) t = kInserted;
     }
@@ -252,10 +258,12 @@ CavityBatchStats insert_batch_by_cavity(DelaunayState& s, LastBatch* last) {
   insert_remaining(s);  // whatever the slots did not cover (none, in practice)
   // The net tets per point of this batch, for the next one's slots, with a little over: the
   // rate changes little from batch to batch (measured at 1M points, the three parallel
-  // batches: uniform 6.79, 6.74, 6.75; sphere shell 6.70, 6.66, 6.71). With 7 for every
-  // batch, 225K slots were left dead at the end of 1M uniform points; now about 40K.
+  // batches: uniform 6.79, 6.74, 6.75; sphere shell 6.70, 6.66, 6.71), and the margin of
+  // each run covers a small shortfall. With 7 for every batch, 225K slots were left dead at
+  // the end of 1M uniform points; 1.005 x the rate + 0.01 left about 40K, and the peak at
+  // 10M points fell by 11 MB with + 0.005 alone (the slab and serial counts hardly moved).
   const std::size_t live_after = s.mesh.size() - s.free_slots.size();
-  s.cavity_rate = std::clamp(1.005 * double(live_after - live_before) / double(np) + 0.01, 1.0, 7.0);
+  s.cavity_rate = std::clamp(double(live_after - live_before) / double(np) + 0.005, 1.0, 7.0);
   return out;
 }
 
