@@ -6,9 +6,9 @@
 
 namespace dt3 {
 
-// After set-up: gives every vertex a level from a hash of its id (level >= k with
-// probability 8^-k, capped so the first batch has a few hundred points or more) and keeps
-// only the top level pending.
+// In set-up, before the first batch is located: gives every vertex a level from a hash of
+// its id (level >= k with probability 8^-k, capped so the first batch has a few hundred
+// points or more) and keeps only the top level pending.
 void assign_levels(DelaunayState& s);
 
 // Adds the next level's vertices to the pending list (which stays sorted by id), each

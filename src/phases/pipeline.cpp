@@ -201,7 +201,6 @@ Triangulation triangulate(const double* xyz, std::size_t n, const Options& opt) 
   s.check_cavities = opt.check || kDebugBuild;
   setup_phase(s, xyz, n, tri);
   if (opt.input_done) opt.input_done();  // xyz is not read again
-  assign_levels(s);
   if (s.flip_scratch) {
     s.vote.assign(s.mesh.size(), 0);
     s.owner.assign(s.mesh.size(), -1);

@@ -2,9 +2,10 @@
 // build the first tetrahedron with its four ghosts, locate every other point.
 //
 // Invariants established: pts holds distinct points in Morton order; vertex ids index pts;
-// the mesh is one positive tet plus four ghosts; every pending vertex has loc = the tet that
-// holds it (inside the tet, or strictly beyond a ghost's hull facet), nonstrict = 1 when it lies
-// on the tet's boundary (a 1-4 split there would make a flat tet).
+// the mesh is one positive tet plus four ghosts; every vertex has its level and pending holds
+// the first batch's (batches.hpp), each with loc = the tet that holds it (inside the tet, or
+// strictly beyond a ghost's hull facet) and nonstrict = 1 when it lies on the tet's boundary
+// (a 1-4 split there would make a flat tet); the other vertices have loc 0 (not inserted).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -12,6 +13,7 @@
 
 #include "dt3/error.hpp"
 #include "order/radix_sort.hpp"
+#include "phases/batches.hpp"
 #include "parallel/memory.hpp"
 #include "phases/conflict.hpp"
 #include "phases/state.hpp"
@@ -197,30 +199,33 @@ void build_first_mesh(DelaunayState& s, const VertexId v[4]) {
   link_matching(s.mesh, all, 5);
 }
 
-void locate_all(DelaunayState& s, const VertexId first[4]) {
+// Only the first batch is located here: a later batch's points get their start tets when
+// it begins (batches.cpp), so locating them all cost 0.03 s at 1M points for nothing.
+void locate_first_batch(DelaunayState& s, const VertexId first[4]) {
   const std::size_t nv = s.vertices();
   reserve_huge(s.loc, nv);
   s.loc.assign(nv, 0);
   if (s.flip_scratch) s.nonstrict.assign(nv, 0);  // (the cavity kernel never splits 1-4)
   for (int i = 0; i < 4; ++i) s.loc[first[i]] = kInserted;
-  parallel_for(s.rt, nv, [&](std::size_t v) {
-    if (s.loc[v] == kInserted) return;
-    const double* q = s.point(static_cast<VertexId>(v));
+  s.pending.clear();
+  reserve_huge(s.pending, nv);
+  for (VertexId v = 0; v < nv; ++v)
+    if (s.loc[v] != kInserted) s.pending.push_back(v);
+  assign_levels(s);
+  parallel_for(s.rt, s.pending.size(), [&](std::size_t i) {
+    const VertexId v = s.pending[i];
+    const double* q = s.point(v);
     bool boundary = false;
-    for (int i = 0; i < 4; ++i) {
-      Sign o = orient_replaced(s.mesh, s.pts.data(), s.pred, 0, i, q);
+    for (int f = 0; f < 4; ++f) {
+      Sign o = orient_replaced(s.mesh, s.pts.data(), s.pred, 0, f, q);
       if (o == Sign::kNegative) {
-        s.loc[v] = 1 + i;  // strictly beyond facet i: its ghost holds it
+        s.loc[v] = 1 + f;  // strictly beyond facet f: its ghost holds it
         return;
       }
       boundary |= o == Sign::kZero;
     }
     if (s.flip_scratch) s.nonstrict[v] = boundary;
   });
-  s.pending.clear();
-  reserve_huge(s.pending, nv);
-  for (VertexId v = 0; v < nv; ++v)
-    if (s.loc[v] != kInserted) s.pending.push_back(v);
 }
 
 }  // namespace
@@ -251,7 +256,7 @@ void setup_phase(DelaunayState& s, const double* xyz, std::size_t n, Triangulati
   VertexId first[4];
   first_tetrahedron(s, first);
   build_first_mesh(s, first);
-  locate_all(s, first);
+  locate_first_batch(s, first);
 }
 
 }  // namespace dt3

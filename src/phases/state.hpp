@@ -78,7 +78,8 @@ struct DelaunayState {
 };
 
 // Set-up: validates, sorts and deduplicates the input, builds the first tetrahedron and its
-// four ghosts, and locates every other point. Fills s.merged and tri.duplicates.
+// four ghosts, assigns the batches (assign_levels) and locates the first batch's points.
+// Fills s.merged and tri.duplicates.
 void setup_phase(DelaunayState& s, const double* xyz, std::size_t n, Triangulation& tri);
 
 // One insertion round; returns the number of points inserted. The new tets go to `touched`,

@@ -192,7 +192,6 @@ static void run_out_of_slots(int threads) {
   s.flip_scratch = false;
   Triangulation tri;
   setup_phase(s, xyz.data(), n, tri);
-  assign_levels(s);
   insert_remaining(s);
   std::size_t slab = 0, serial = 0;
   while (s.active_level > 0) {  // as the pipeline runs them, the last batch by LastBatch
