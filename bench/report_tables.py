@@ -186,7 +186,9 @@ NOTES = """## How the numbers were taken
 - Peak bytes per point is the process's VmHWM over n, so it includes the input (24 bytes per
   point, twice where a tool copies it into its own type) and the process's baseline: Gmsh's
   library and the Python interpreter with NumPy/SciPy add tens of MiB, which dominates at
-  small n.
+  small n. dt3's CLI holds the input only until the library has its own sorted copy: it
+  frees its buffer in `Options::input_done` and reads the file again to write a `.node`
+  (since session 8; a library caller that keeps its points keeps those 24 bytes per point).
 - Huge pages (cells `default / huge-page`): the peers also run with
   `GLIBC_TUNABLES=glibc.malloc.hugetlb=1` (glibc's malloc asks for transparent huge pages).
   CGAL's parallel mode allocates its cells and vertices through TBB's `scalable_allocator`,

@@ -104,7 +104,7 @@ TetId CavityInserter<Share>::walk(TetId t, const double* q) const {
 // marked in its own record: its vertex 0 is swapped for kInCavity (kept in saved_), so the
 // test costs no access besides the record that in_conflict() reads anyway (a byte array cost
 // a cache miss of its own; a search of the list, a fifth of this function). Only owned tets
-// are marked, and no other thread reads them (see the top); unmark() puts the vertex back.
+// are marked, and no other thread reads them (cavity_parallel.cpp); unmark() puts the vertex back.
 template <class Share>
 bool CavityInserter<Share>::grow(TetId start, const double* q) {
   TetMesh& m = s_.mesh;

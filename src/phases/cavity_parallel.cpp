@@ -35,6 +35,7 @@ namespace {
 using cavity::CavityInserter, cavity::Range, cavity::Slab, cavity::SlotBlock, cavity::take_slots;
 using cavity::kMargin, cavity::kNoStart, cavity::kNoTet;
 
+// The points a pass left, in id order, each with a start: a tet near it (its run's last
 // insertion when it was stopped) or kNoStart; kInserted once a later pass puts it in.
 struct Stopped {
   BigVector<VertexId> v;

@@ -1,5 +1,5 @@
 // setup.cpp - set-up phase: validate, sort along a space-filling curve, merge duplicates,
-// build the first tetrahedron with its four ghosts, locate every other point.
+// build the first tetrahedron with its four ghosts, assign the batches, locate the first one.
 //
 // Invariants established: pts holds distinct points in Morton order; vertex ids index pts;
 // the mesh is one positive tet plus four ghosts; every vertex has its level and pending holds
@@ -13,8 +13,8 @@
 
 #include "dt3/error.hpp"
 #include "order/radix_sort.hpp"
-#include "phases/batches.hpp"
 #include "parallel/memory.hpp"
+#include "phases/batches.hpp"
 #include "phases/conflict.hpp"
 #include "phases/state.hpp"
 
@@ -200,7 +200,8 @@ void build_first_mesh(DelaunayState& s, const VertexId v[4]) {
 }
 
 // Only the first batch is located here: a later batch's points get their start tets when
-// it begins (batches.cpp), so locating them all cost 0.03 s at 1M points for nothing.
+// it begins (batches.cpp), so locating them all here was 3M orientation tests at 1M points
+// for nothing.
 void locate_first_batch(DelaunayState& s, const VertexId first[4]) {
   const std::size_t nv = s.vertices();
   reserve_huge(s.loc, nv);
