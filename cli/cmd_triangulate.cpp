@@ -77,8 +77,9 @@ int run(const TriangulateArgs& a) {
   const std::size_t n = xyz.size() / 3;
   std::error_code ec;
   const bool again = std::filesystem::is_regular_file(a.points, ec);
-  const std::uint64_t print = stem.empty() ? 0 : fingerprint(xyz);
-  if (stem.empty() || again) opt.input_done = [&xyz] { std::vector<double>().swap(xyz); };
+  const bool freed = stem.empty() || again;
+  const std::uint64_t print = !stem.empty() && freed ? fingerprint(xyz) : 0;
+  if (freed) opt.input_done = [&xyz] { std::vector<double>().swap(xyz); };
   Triangulation tri = triangulate(xyz.data(), n, opt);
   const Stats& st = tri.stats;
   if (!stem.empty()) {

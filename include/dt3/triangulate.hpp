@@ -39,8 +39,9 @@ struct Options {
   bool check = false;                     // run the mesh invariant check after every phase
   // Called once, on the calling thread, as soon as the library has stopped reading xyz: at
   // the end of set-up, which leaves a sorted copy to work on (not called if set-up throws). A
-  // caller that can fetch its points again may free them here, 24 bytes per point off the
-  // peak; the CLI does, and reads its file again if it has to write the points.
+  // caller that can fetch its points again may free them here (their 24 bytes per point then
+  // need not stay beside the mesh); the CLI does, and reads its file again if it has to write
+  // the points (1M points: peak 284 -> 263 MB).
   std::function<void()> input_done;
 };
 

@@ -104,10 +104,9 @@ void assign_levels(DelaunayState& s) {
     const int g = std::clamp(static_cast<int>(std::lround(std::sqrt(std::sqrt(double(nv)) / 1.5))), 1, 32);
     for (VertexId v : hull_seeds(s, g)) s.level[v] = static_cast<std::uint8_t>(top);
   }
-  BigVector<VertexId> kept;
-  for (VertexId v : s.pending)
-    if (s.level[v] == top) kept.push_back(v);
-  s.pending.swap(kept);
+  s.pending.clear();
+  for (VertexId v = 0; v < nv; ++v)
+    if (s.level[v] == top && s.loc[v] != kInserted) s.pending.push_back(v);
 }
 
 bool activate_next_level(DelaunayState& s, bool locate_points) {
@@ -161,6 +160,12 @@ VertexId LastBatch::nth(std::size_t k) const {
 TetId LastBatch::start_of(VertexId v) const {
   const auto j = std::lower_bound(in.begin(), in.end(), v) - in.begin();
   return j == 0 ? before_all : tet[static_cast<std::size_t>(j - 1)];
+}
+
+std::optional<LastBatch> activate_next_cavity_batch(DelaunayState& s) {
+  if (s.active_level == 1) return activate_last_level(s);
+  activate_next_level(s, false);
+  return std::nullopt;
 }
 
 LastBatch activate_last_level(DelaunayState& s) {

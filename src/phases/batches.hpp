@@ -2,13 +2,16 @@
 // batches of growing size, so that no round pays for points it cannot insert yet.
 #pragma once
 
+#include <optional>
+
 #include "phases/state.hpp"
 
 namespace dt3 {
 
-// In set-up, before the first batch is located: gives every vertex a level from a hash of
-// its id (level >= k with probability 8^-k, capped so the first batch has a few hundred
-// points or more) and keeps only the top level pending.
+// In set-up, before the first batch is located (loc marks the first tet's corners): gives
+// every vertex a level from a hash of its id (level >= k with probability 8^-k, capped so the
+// first batch has a few hundred points or more) and puts the top level's other vertices in
+// pending.
 void assign_levels(DelaunayState& s);
 
 // Adds the next level's vertices to the pending list (which stays sorted by id), each
@@ -36,5 +39,9 @@ struct LastBatch {
 // Activates the last level (s.active_level must be 1) as a LastBatch, and frees loc,
 // pending and level (loc comes back only for points the batch leaves).
 LastBatch activate_last_level(DelaunayState& s);
+
+// The cavity kernel's next batch (s.active_level > 0): the last as a LastBatch, returned; the
+// others in pending, each with its start tet in loc (activate_next_level without locating).
+std::optional<LastBatch> activate_next_cavity_batch(DelaunayState& s);
 
 }  // namespace dt3

@@ -66,6 +66,11 @@ class alignas(64) CavityInserter {
     const VertexId* v = s_.mesh.tet(t);
     return range_.has(v[0]) && range_.has(v[1]) && range_.has(v[2]) && range_.has(v[3]);
   }
+  // t if it is a live tet this thread owns, else kNoStart: a pass's starts, checked before
+  // any thread writes (another may rewrite a tet this one does not own).
+  TetId owned_start(TetId t) const {
+    return t < s_.mesh.size() && !s_.mesh.is_dead(t) && owns(t) ? t : kNoStart;
+  }
 
   // Inserts v, walking from the hint or else from `start` (an owned tet, or kNoTet); false
   // (and nothing written) when the walks or the cavity leave the range, or slots run out.

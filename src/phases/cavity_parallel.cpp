@@ -41,6 +41,7 @@ struct Stopped {
   BigVector<VertexId> v;
   BigVector<TetId> start;
   std::size_t size() const { return v.size(); }
+  bool empty() const { return v.empty(); }
   void add(VertexId x, TetId t) { v.push_back(x), start.push_back(t); }
   // Drops the points put in, marking them in loc (unless the last batch freed it).
   void keep_left(BigVector<TetId>& loc) {
@@ -96,10 +97,7 @@ void slab_pass(DelaunayState& s, int parts, Stopped& rest, CavityBatchStats& out
   }
   // The start tets are checked before any thread writes, as in the first pass.
   parallel_tasks(s.rt, parts, [&](int k) {
-    for (std::uint32_t j : mine[k]) {
-      TetId& t = rest.start[j];
-      if (!(t < s.mesh.size() && !s.mesh.is_dead(t) && ins[k].owns(t))) t = kNoStart;
-    }
+    for (std::uint32_t j : mine[k]) rest.start[j] = ins[k].owned_start(rest.start[j]);
   });
   parallel_tasks(s.rt, parts, [&](int k) {
     for (std::uint32_t j : mine[k]) {
@@ -142,12 +140,9 @@ class BatchPoints {
   // Checks the start tets against the runs' ranges, before any thread writes.
   void check_starts(const std::vector<CavityInserter<Range>>& ins, const std::vector<std::size_t>& b) {
     const int parts = static_cast<int>(ins.size());
-    auto checked = [&](int k, TetId t) {
-      return t < s_.mesh.size() && !s_.mesh.is_dead(t) && ins[k].owns(t) ? t : kNoStart;
-    };
     if (!last_) {
       parallel_tasks(s_.rt, parts, [&](int k) {
-        for (std::size_t i = b[k]; i < b[k + 1]; ++i) s_.loc[s_.pending[i]] = checked(k, s_.loc[s_.pending[i]]);
+        for (std::size_t i = b[k]; i < b[k + 1]; ++i) s_.loc[s_.pending[i]] = ins[k].owned_start(s_.loc[s_.pending[i]]);
       });
       return;
     }
@@ -156,9 +151,9 @@ class BatchPoints {
     entry_.resize(parts);
     for (int k = 0; k < parts; ++k) entry_[k] = last_->start_of(lo(ins[k]));
     parallel_tasks(s_.rt, parts, [&](int k) {
-      entry_[k] = checked(k, entry_[k]);
+      entry_[k] = ins[k].owned_start(entry_[k]);
       for (std::size_t j = first_in(ins[k]); j < last_->in.size() && last_->in[j] < hi(ins[k]); ++j)
-        last_->tet[j] = checked(k, last_->tet[j]);
+        last_->tet[j] = ins[k].owned_start(last_->tet[j]);
     });
   }
 
@@ -221,9 +216,8 @@ CavityBatchStats insert_batch_by_cavity(DelaunayState& s, LastBatch* last) {
     part.lo = first[k], part.hi = first[k + 1];
     ins.emplace_back(s, r, part);
   }
-  // Each point starts from its start tet, kept only if its run owns it (checked before any
-  // thread writes, since another run may rewrite a tet it does not own); the points a run
-  // stops are kept, in id order, with a tet near them for the second pass.
+  // Each point starts from its start tet, kept only if its run owns it (owned_start); the
+  // points a run stops are kept, in id order, with a tet near them for the second pass.
   points.check_starts(ins, b);
   std::vector<Stopped> stopped(parts);
   parallel_tasks(s.rt, parts, [&](int k) {
@@ -250,10 +244,10 @@ CavityBatchStats insert_batch_by_cavity(DelaunayState& s, LastBatch* last) {
     slab_pass(s, parts, rest, out);
   }
   out.serial = rest.size();
-  if (rest.size() != 0) serial_pass(s, ins[0].hint, rest, out);
+  if (!rest.empty()) serial_pass(s, ins[0].hint, rest, out);
   // What is left goes to insert_remaining() with its start in loc (recreated if the last
   // batch freed it).
-  if (rest.size() != 0 && s.loc.empty()) s.loc.assign(s.vertices(), kInserted);
+  if (!rest.empty() && s.loc.empty()) s.loc.assign(s.vertices(), kInserted);
   for (std::size_t i = 0; i < rest.size(); ++i) s.loc[rest.v[i]] = rest.start[i];
   s.pending.swap(rest.v);
   insert_remaining(s);  // whatever the slots did not cover (none, in practice)

@@ -163,9 +163,7 @@ void cavity_batches(DelaunayState& s, const Options& opt, Stats& st) {
   while (s.active_level > 0) {
     auto ta = Clock::now();
     // The last batch keeps no list or location per point (batches.hpp).
-    std::optional<LastBatch> last;
-    if (s.active_level == 1) last = activate_last_level(s);
-    else activate_next_level(s, false);
+    std::optional<LastBatch> last = activate_next_cavity_batch(s);
     st.seconds_insert += since(ta);
     auto ti = Clock::now();
     RoundStats rs;

@@ -208,10 +208,6 @@ void locate_first_batch(DelaunayState& s, const VertexId first[4]) {
   s.loc.assign(nv, 0);
   if (s.flip_scratch) s.nonstrict.assign(nv, 0);  // (the cavity kernel never splits 1-4)
   for (int i = 0; i < 4; ++i) s.loc[first[i]] = kInserted;
-  s.pending.clear();
-  reserve_huge(s.pending, nv);
-  for (VertexId v = 0; v < nv; ++v)
-    if (s.loc[v] != kInserted) s.pending.push_back(v);
   assign_levels(s);
   parallel_for(s.rt, s.pending.size(), [&](std::size_t i) {
     const VertexId v = s.pending[i];

@@ -195,9 +195,7 @@ static void run_out_of_slots(int threads) {
   insert_remaining(s);
   std::size_t slab = 0, serial = 0;
   while (s.active_level > 0) {  // as the pipeline runs them, the last batch by LastBatch
-    std::optional<LastBatch> last;
-    if (s.active_level == 1) last = activate_last_level(s);
-    else activate_next_level(s, false);
+    std::optional<LastBatch> last = activate_next_cavity_batch(s);
     s.cavity_rate = 1.0;
     const CavityBatchStats b = insert_batch_by_cavity(s, last ? &*last : nullptr);
     slab += b.slab, serial += b.serial;
@@ -234,10 +232,6 @@ TEST(Degenerate, GridCoplanarQuadsFlip44) {
             test::canonical_tets(test::cgal_delaunay(xyz.data(), xyz.size() / 3)));
 }
 
-// On a spherical shell most points lie outside the hull of the points inserted before them,
-// and a round inserts such a point only with its whole patch of hull facets: the hull lagged
-// behind the interior, and 100K points took 115 rounds (1.4M: 146 rounds, 17 s). Hull seeds
-// in the first batch, inserted by cavity, keep it up: 26 rounds.
 // The last batch's points without a list: vertices 2, 3 and 7 of 10 inserted.
 TEST(Batches, LastBatchNumbersTheFreeVerticesAndTheirStarts) {
   LastBatch b;
@@ -254,6 +248,10 @@ TEST(Batches, LastBatchNumbersTheFreeVerticesAndTheirStarts) {
   }
 }
 
+// On a spherical shell most points lie outside the hull of the points inserted before them,
+// and a round inserts such a point only with its whole patch of hull facets: the hull lagged
+// behind the interior, and 100K points took 115 rounds (1.4M: 146 rounds, 17 s). Hull seeds
+// in the first batch, inserted by cavity, keep it up: 26 rounds.
 TEST(Batches, SphereShellHullSeedsKeepTheRoundsFew) {
   std::vector<double> xyz = generate_points(Distribution::kSphere, test::scaled(100000), 7);
   Triangulation tri = run_flip(xyz);
