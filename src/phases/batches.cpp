@@ -173,6 +173,10 @@ LastBatch activate_last_level(DelaunayState& s) {
   b.vertices = s.vertices();
   {
     const BigVector<TetId> vtet = tet_of_each_vertex(s);
+    // Sized first: grown by doubling, the two lists left 1 MB of freed blocks in the heap
+    // (resident, at the peak of the run) at 1M points.
+    const auto inserted = static_cast<std::size_t>(std::count(s.loc.begin(), s.loc.end(), kInserted));
+    b.in.reserve(inserted), b.tet.reserve(inserted);
     TetId last = kNoVertexTet, first_known = kNoVertexTet;
     for (VertexId v = 0; v < b.vertices; ++v) {
       if (s.loc[v] != kInserted) continue;

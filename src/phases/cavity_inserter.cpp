@@ -45,10 +45,29 @@ constexpr auto kFacetEdges = facet_edges();
 
 SlotBlock take_slots(DelaunayState& s, std::size_t need, std::vector<TetId>& given) {
   const std::size_t n = std::min(need, s.free_slots.size());
-  given.assign(s.free_slots.end() - static_cast<std::ptrdiff_t>(n), s.free_slots.end());
-  s.free_slots.resize(s.free_slots.size() - n);
+  if (n == s.free_slots.size()) {  // all of them (the usual case): the list itself, no copy
+    given.clear();
+    given.swap(s.free_slots);
+  } else {
+    given.assign(s.free_slots.end() - static_cast<std::ptrdiff_t>(n), s.free_slots.end());
+    s.free_slots.resize(s.free_slots.size() - n);
+  }
   const TetId fresh = need > n ? s.grow(need - n) : static_cast<TetId>(s.mesh.size());
   return {given.data(), n, fresh, 0, need};
+}
+
+SlotBlock topped_up(DelaunayState& s, const SlotBlock& left, std::size_t need, std::vector<TetId>& list) {
+  list.clear();
+  for (std::size_t j = left.lo; j < std::min(left.hi, left.n_given); ++j) list.push_back(left.given[j]);
+  if (need > left.size()) {
+    std::vector<TetId> given;
+    const SlotBlock extra = take_slots(s, need - left.size(), given);
+    for (std::size_t j = extra.lo; j < extra.hi; ++j) list.push_back(extra.at(j));
+  }
+  const std::size_t fresh_lo = std::max(left.lo, left.n_given);
+  const std::size_t n_fresh = left.hi > fresh_lo ? left.hi - fresh_lo : 0;
+  return {list.data(), list.size(), left.fresh + static_cast<TetId>(fresh_lo - left.n_given), 0,
+          list.size() + n_fresh};
 }
 
 template <class Share>

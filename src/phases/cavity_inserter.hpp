@@ -45,6 +45,7 @@ struct SlotBlock {
   std::size_t n_given;
   TetId fresh;
   std::size_t lo, hi;
+  std::size_t size() const { return hi - lo; }
   TetId at(std::size_t j) const {
     return j < n_given ? given[j] : fresh + static_cast<TetId>(j - n_given);
   }
@@ -53,6 +54,12 @@ struct SlotBlock {
 // The slot sequence for `need` new tets, cut into parts: first the dead slots on the free
 // list (handed over in `given`), then a fresh block at the end of the mesh.
 SlotBlock take_slots(DelaunayState& s, std::size_t need, std::vector<TetId>& given);
+
+// The slots of `left` (a run's unused block), topped up to `need` from the free list and the
+// mesh's end when it holds fewer (the run used more per point than the batch's rate): a block
+// whose listed part (`list`, which must outlive it) is what `left` had listed, then the
+// top-up; its fresh part is left's.
+SlotBlock topped_up(DelaunayState& s, const SlotBlock& left, std::size_t need, std::vector<TetId>& list);
 
 // One per thread. Cache-line aligned: its members change at every insertion, and two of them
 // side by side in a vector shared a line (measured: 1M, 2 threads, 2.50 -> 2.15 s insertion).
@@ -78,8 +85,16 @@ class alignas(64) CavityInserter {
 
   // Slots not used: dead, for the serial pass and later batches.
   void release(std::vector<TetId>& out) const {
-    out.insert(out.end(), free_.begin(), free_.end());
+    release_freed(out);
     for (std::size_t j = next_; j < slots_.hi; ++j) out.push_back(slots_.at(j));
+  }
+  // ... in two parts, for a later pass that takes the block's rest as its own slots (so the
+  // rest is never listed): the slots its cavities freed, and the block from the first unused.
+  void release_freed(std::vector<TetId>& out) const { out.insert(out.end(), free_.begin(), free_.end()); }
+  SlotBlock unused_block() const {
+    SlotBlock b = slots_;
+    b.lo = next_;
+    return b;
   }
 
   const Share& range() const { return range_; }

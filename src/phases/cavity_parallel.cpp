@@ -32,7 +32,7 @@ namespace dt3 {
 
 namespace {
 
-using cavity::CavityInserter, cavity::Range, cavity::Slab, cavity::SlotBlock, cavity::take_slots;
+using cavity::CavityInserter, cavity::Range, cavity::Slab, cavity::SlotBlock, cavity::take_slots, cavity::topped_up;
 using cavity::kMargin, cavity::kNoStart, cavity::kNoTet;
 
 // The points a pass left, in id order, each with a start: a tet near it (its run's last
@@ -57,7 +57,14 @@ struct Stopped {
 // The second pass: the points a run's border stopped lie along that border. Slabs across
 // it (cut at quantiles of the points' coordinate along their widest axis) insert most of them
 // in parallel; only those near where a slab border crosses a run border are left in rest.
-void slab_pass(DelaunayState& s, int parts, Stopped& rest, CavityBatchStats& out) {
+// Slab k's slots are what run k left of its block (the slots of its stopped points, roughly),
+// so they need no list (a list of them and its copy for the slabs were 3 MB of the peak at
+// 1M points), topped up where the run used more per point than the batch's rate (without,
+// a sphere shell's serial pass took 5742 points instead of 2039). A slab that runs short
+// leaves its last points to the serial pass.
+void slab_pass(DelaunayState& s, const std::vector<CavityInserter<Range>>& runs, Stopped& rest,
+               CavityBatchStats& out) {
+  const int parts = static_cast<int>(runs.size());
   const std::size_t m = rest.size();
   double lo[3], hi[3];
   for (int a = 0; a < 3; ++a) lo[a] = hi[a] = s.point(rest.v[0])[a];
@@ -67,7 +74,7 @@ void slab_pass(DelaunayState& s, int parts, Stopped& rest, CavityBatchStats& out
   for (int a = 1; a < 3; ++a)
     if (hi[a] - lo[a] > hi[axis] - lo[axis]) axis = a;
   std::vector<double> cut(parts + 1);
-  {  // (freed before the slots are taken: the mesh is at its largest from here on)
+  {
     std::vector<double> x(m);
     for (std::size_t j = 0; j < m; ++j) x[j] = s.point(rest.v[j])[axis];
     cut[0] = -std::numeric_limits<double>::infinity(), cut[parts] = std::numeric_limits<double>::infinity();
@@ -81,19 +88,13 @@ void slab_pass(DelaunayState& s, int parts, Stopped& rest, CavityBatchStats& out
     const double c = s.point(rest.v[j])[axis];
     mine[std::upper_bound(cut.begin() + 1, cut.end() - 1, c) - cut.begin() - 1].push_back(static_cast<std::uint32_t>(j));
   }
-  // Slots at the batch's rate, as in the first pass (the points the slabs' slots do not
-  // cover go to the serial pass); 7 per point left 0.25 per point dead.
-  std::vector<TetId> given;
-  std::vector<std::size_t> first(parts + 1, 0);
-  for (int k = 0; k < parts; ++k)
-    first[k + 1] = first[k] + static_cast<std::size_t>(s.cavity_rate * double(mine[k].size())) + kMargin;
-  const SlotBlock all_slots = take_slots(s, first[parts], given);
   std::vector<CavityInserter<Slab>> ins;
+  std::vector<std::vector<TetId>> lists(parts);
   ins.reserve(parts);
   for (int k = 0; k < parts; ++k) {
-    SlotBlock part = all_slots;
-    part.lo = first[k], part.hi = first[k + 1];
-    ins.emplace_back(s, Slab{s.pts.data(), axis, cut[k], cut[k + 1]}, part);
+    runs[k].release_freed(s.free_slots);
+    const auto need = static_cast<std::size_t>(s.cavity_rate * double(mine[k].size())) + kMargin;
+    ins.emplace_back(s, Slab{s.pts.data(), axis, cut[k], cut[k + 1]}, topped_up(s, runs[k].unused_block(), need, lists[k]));
   }
   // The start tets are checked before any thread writes, as in the first pass.
   parallel_tasks(s.rt, parts, [&](int k) {
@@ -238,10 +239,12 @@ CavityBatchStats insert_batch_by_cavity(DelaunayState& s, LastBatch* last) {
   // Freed now: the mesh is at its largest from here on.
   BigVector<VertexId>().swap(s.pending);
   CavityBatchStats out;
-  for (const auto& in : ins) in.release(s.free_slots), out.sorted += in.sorted;
+  for (const auto& in : ins) out.sorted += in.sorted;
   if (parts > 1 && rest.size() >= 64 * std::size_t(parts)) {
     out.slab = rest.size();
-    slab_pass(s, parts, rest, out);
+    slab_pass(s, ins, rest, out);  // it releases the runs' slots
+  } else {
+    for (const auto& in : ins) in.release(s.free_slots);
   }
   out.serial = rest.size();
   if (!rest.empty()) serial_pass(s, ins[0].hint, rest, out);

@@ -11,6 +11,7 @@
 #include "dt3/triangulate.hpp"
 #include "dt3/verify.hpp"
 #include "phases/batches.hpp"
+#include "phases/cavity_inserter.hpp"
 #include "phases/cavity_parallel.hpp"
 #include "phases/output.hpp"
 #include "phases/state.hpp"
@@ -208,6 +209,29 @@ static void run_out_of_slots(int threads) {
   expect_verified(xyz, tri);
   expect_neighbors_consistent(tri);
   EXPECT_EQ(test::canonical_tets(tri.tets), test::canonical_tets(test::cgal_delaunay(xyz.data(), n)));
+}
+
+// The slab pass takes over what each run left of its slots, topped up from the free list and
+// then the mesh's end: here a run left given slots 6, 7 and fresh 50..54.
+TEST(CavityKernel, SlabSlotsAreARunsLeftoverToppedUp) {
+  DelaunayState s;
+  s.flip_scratch = false;
+  s.mesh.resize(100);
+  const std::vector<TetId> given = {5, 6, 7};
+  const cavity::SlotBlock left{given.data(), given.size(), 50, 1, 8};
+  auto slots = [](const cavity::SlotBlock& b) {
+    std::vector<TetId> v;
+    for (std::size_t j = b.lo; j < b.hi; ++j) v.push_back(b.at(j));
+    return v;
+  };
+  std::vector<TetId> list;
+  EXPECT_EQ(slots(cavity::topped_up(s, left, 7, list)), (std::vector<TetId>{6, 7, 50, 51, 52, 53, 54}));
+  EXPECT_EQ(s.mesh.size(), 100u);
+  s.free_slots = {90, 91};
+  EXPECT_EQ(slots(cavity::topped_up(s, left, 10, list)),
+            (std::vector<TetId>{6, 7, 90, 91, 100, 50, 51, 52, 53, 54}));
+  EXPECT_EQ(s.mesh.size(), 101u);  // one fresh slot at the end
+  EXPECT_TRUE(s.free_slots.empty());
 }
 
 TEST(CavityKernel, RunsOutOfSlotsWhenTheRateIsTooLow) { run_out_of_slots(2); }
