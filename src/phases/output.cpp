@@ -44,6 +44,20 @@ void release_tail(std::vector<std::int32_t>& v, std::size_t used) {
   if (hi > lo) madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_DONTNEED);
 }
 
+// The bits set in x. Without popcnt in the target (x86-64's baseline has none) GCC makes
+// __builtin_popcountll a call into libgcc, and the numbering below counts once per link:
+// that call was 1.2% of a 1M-point run.
+inline std::uint32_t bits_set(std::uint64_t x) {
+#if defined(__POPCNT__) || !(defined(__x86_64__) || defined(__i386__))
+  return static_cast<std::uint32_t>(__builtin_popcountll(x));
+#else
+  x -= (x >> 1) & 0x5555555555555555ull;
+  x = (x & 0x3333333333333333ull) + ((x >> 2) & 0x3333333333333333ull);
+  x = (x + (x >> 4)) & 0x0F0F0F0F0F0F0F0Full;
+  return static_cast<std::uint32_t>((x * 0x0101010101010101ull) >> 56);
+#endif
+}
+
 // Built last, when the mesh is gone: every input point keeps itself but the merged ones.
 void write_vertex_map(DelaunayState& s, Triangulation& tri) {
   reserve_huge(tri.vertex_map, s.inputs);
@@ -77,11 +91,11 @@ void write_output(DelaunayState& s, Triangulation& tri) {
     bits[w] = b;
   });
   for (std::size_t w = 0; w < words64; ++w)
-    before[w + 1] = before[w] + static_cast<std::uint32_t>(__builtin_popcountll(bits[w]));
+    before[w + 1] = before[w] + bits_set(bits[w]);
   const std::size_t m = before[words64];
   auto number = [&](TetId t) -> FacetRef {  // kNoTet (-1 as int32) for ghosts
     const std::uint64_t b = bits[t >> 6], below = b & ((std::uint64_t{1} << (t & 63)) - 1);
-    return (b >> (t & 63) & 1) ? before[t >> 6] + static_cast<std::uint32_t>(__builtin_popcountll(below))
+    return (b >> (t & 63) & 1) ? before[t >> 6] + bits_set(below)
                                : kNoTet;
   };
   // Pass 2: links become output neighbour numbers.
