@@ -137,6 +137,11 @@ bool CavityInserter<Share>::grow(TetId start, const double* q) {
     cav_[nc] = make_ref(u, back);
     saved_[nc++] = m.vertex(u, 0);
     m.tet(u)[0] = kInCavity;
+    // Its neighbours are visited later in this search: their records are fetched now, while
+    // the tets before them in the queue are tested (1M points, 2 threads, interleaved, 10 runs:
+    // 5% faster; their apexes' points fetched ahead as well: 7% slower than this; the walk's
+    // neighbours fetched ahead: no change).
+    for (int f = 0; f < 4; ++f) __builtin_prefetch(m.tet(ref_tet(m.neighbor(u, f))));
   };
   auto visit = [&](TetId t, int f) {  // false: a conflicting tet this thread does not own
     const FacetRef r = m.neighbor(t, f);
