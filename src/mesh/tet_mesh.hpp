@@ -104,6 +104,9 @@ class TetMesh {
   void* spare_bytes(std::size_t k) {
     return size() + k <= capacity() ? static_cast<void*>(data_.data() + data_.size()) : nullptr;
   }
+  // The reservation of the records, [reserved_begin(), reserved_end()).
+  const void* reserved_begin() const { return data_.data(); }
+  const void* reserved_end() const { return data_.data() + data_.capacity(); }
 
   // Every record as unsigned words, for tests that compare whole meshes.
   std::vector<std::uint32_t> records() const { return {tet(0), tet(0) + data_.size()}; }

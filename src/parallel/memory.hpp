@@ -41,6 +41,23 @@ inline void populate_pages(void* p, std::size_t bytes) {
 #endif
 }
 
+// For an array on huge pages, reserved in [begin, end), that grows from `from` to `to`: the
+// 2 MiB page that `to` falls in is advised to 4 KiB pages, so that only its used part
+// becomes resident (as a huge page it is faulted in whole: 1.7 MB of the peak of 1M points),
+// and the one `from` fell in, if another, gets huge-page advice back (what of it is resident
+// already stays in 4 KiB pages). Only whole pages inside the reservation are advised. Advice
+// only, like advise_huge_pages().
+inline void small_pages_at_end(const void* begin, const void* from, const void* to, const void* end) {
+  constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
+  const auto b = reinterpret_cast<std::uintptr_t>(begin), e = reinterpret_cast<std::uintptr_t>(end);
+  const auto f = reinterpret_cast<std::uintptr_t>(from), t = reinterpret_cast<std::uintptr_t>(to);
+  const std::uintptr_t old_page = f & ~(kHuge - 1), page = t & ~(kHuge - 1);
+  auto inside = [&](std::uintptr_t p) { return p >= b && p + kHuge <= e; };
+  if (page == old_page) return;
+  if ((f & (kHuge - 1)) != 0 && inside(old_page)) madvise(reinterpret_cast<void*>(old_page), kHuge, MADV_HUGEPAGE);
+  if ((t & (kHuge - 1)) != 0 && inside(page)) madvise(reinterpret_cast<void*>(page), kHuge, MADV_NOHUGEPAGE);
+}
+
 // Makes room for n elements without touching it, on huge pages.
 template <class T, class A>
 void reserve_huge(std::vector<T, A>& v, std::size_t n) {
@@ -71,7 +88,7 @@ inline constexpr bool kMapArrays = true;
 #else
 inline constexpr bool kMapArrays = true;
 #endif
-inline constexpr std::size_t kMapMin = std::size_t{1} << 20;   // mapped on its own from here
+inline constexpr std::size_t kMapMin = std::size_t{1} << 17;   // mapped on its own from here
 inline constexpr std::size_t kHugeMin = std::size_t{4} << 20;  // 2 MiB-aligned, huge pages
 
 inline std::size_t mapped_length(std::size_t bytes) { return (bytes + 4095) & ~std::size_t{4095}; }

@@ -45,6 +45,9 @@ void DelaunayState::allocate(std::size_t k, std::vector<TetId>& out) {
 
 TetId DelaunayState::grow(std::size_t k) {
   const std::size_t first = mesh.size();
+  if (void* spare = mesh.spare_bytes(k))
+    small_pages_at_end(mesh.reserved_begin(), spare, static_cast<char*>(spare) + TetMesh::kRecordBytes * k,
+                       mesh.reserved_end());
   // Fault the new records in on every thread first (page zeroing is most of a big growth);
   // resize() then only writes them.
   if (void* spare = mesh.spare_bytes(k); spare && k >= (std::size_t{1} << 16)) {
