@@ -18,7 +18,7 @@ function(dt3_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 ${props})
 endfunction()
 
-foreach(part predicates mesh io generate verify phases cli parallel)
+foreach(part predicates mesh order io generate verify phases cli parallel)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/tests.cmake)
     include(${CMAKE_CURRENT_SOURCE_DIR}/${part}/tests.cmake)
   endif()

@@ -58,10 +58,24 @@ inline std::uint32_t bits_set(std::uint64_t x) {
 #endif
 }
 
-// Built last, when the mesh is gone: every input point keeps itself but the merged ones.
-void write_vertex_map(DelaunayState& s, Triangulation& tri) {
+// The input index of each vertex (orig unpacked), in tri.vertex_map's storage: its pages are
+// faulted in here once and serve twice, as the lookup of pass 3 and then as the map (fresh
+// pages for the lookup alone cost 0.015 s at 1M points; the packed list read directly, 0.04 s).
+// Allocated after the points are freed, so that it adds nothing to the peak.
+const std::uint32_t* unpack_orig(DelaunayState& s, Triangulation& tri) {
   reserve_huge(tri.vertex_map, s.inputs);
   tri.vertex_map.resize(s.inputs);
+  std::uint32_t* map = tri.vertex_map.data();
+  const std::size_t nv = s.orig.size();
+  parallel_for(s.rt, (nv + 4095) / 4096, [&](std::size_t c) {
+    for (std::size_t i = 4096 * c; i < std::min(nv, 4096 * c + 4096); ++i) map[i] = s.orig[i];
+  });
+  free_vector(s.orig);
+  return map;
+}
+
+// Built last, over the lookup: every input point keeps itself but the merged ones.
+void write_vertex_map(DelaunayState& s, Triangulation& tri) {
   std::uint32_t* map = tri.vertex_map.data();
   parallel_for(s.rt, (s.inputs + 4095) / 4096, [&](std::size_t c) {
     for (std::size_t i = 4096 * c; i < std::min(s.inputs, 4096 * c + 4096); ++i)
@@ -105,6 +119,7 @@ void write_output(DelaunayState& s, Triangulation& tri) {
     FacetRef* nb = mesh.neighbors(t);
     for (int k = 0; k < 4; ++k) nb[k] = number(ref_tet(nb[k]));
   });
+  const std::uint32_t* orig = unpack_orig(s, tri);
   // Pass 3, in slot order (see the invariant at the top): the vertices go to tri.tets, grown
   // chunk by chunk (so its pages are touched only as it fills), and the neighbour words are packed
   // down in place. The records between the packed words and the current slot are spent:
@@ -125,7 +140,7 @@ void write_output(DelaunayState& s, Triangulation& tri) {
     std::int32_t* w = words.data();
     for (std::size_t t = t0; t < t1; ++t) {
       if (!(bits[t >> 6] >> (t & 63) & 1)) continue;
-      for (int k = 0; k < 4; ++k) out[4 * o + k] = s.orig[static_cast<VertexId>(w[8 * t + k])];
+      for (int k = 0; k < 4; ++k) out[4 * o + k] = orig[static_cast<VertexId>(w[8 * t + k])];
       for (int k = 0; k < 4; ++k) w[4 * o + k] = w[8 * t + 4 + k];  // 4 o + 3 < 8 t + 4
       ++o;
     }
@@ -134,7 +149,6 @@ void write_output(DelaunayState& s, Triangulation& tri) {
     const auto hi = reinterpret_cast<std::uintptr_t>(w + 8 * t1) & ~(page - 1);
     if (hi > lo) madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_DONTNEED);
   }
-  free_vector(s.orig);
   words.resize(4 * m);
   release_tail(words, 4 * m);
   tri.neighbors = std::move(words);

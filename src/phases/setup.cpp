@@ -81,8 +81,7 @@ void sort_and_merge(DelaunayState& s, const double* xyz, std::size_t n, Triangul
     for (j = i + 1; j < n && keyed[j].key == keyed[i].key;) ++j;
     if (j - i > 1) std::stable_sort(keyed.begin() + i, keyed.begin() + j, by_point);
   }
-  s.orig.clear();
-  reserve_huge(s.orig, n);
+  s.orig.reset(n, n);
   s.merged.clear();
   s.inputs = n;
   for (std::size_t i = 0; i < n; ++i) {

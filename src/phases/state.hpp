@@ -10,6 +10,7 @@
 
 #include "dt3/triangulate.hpp"
 #include "mesh/tet_mesh.hpp"
+#include "order/packed_ids.hpp"
 #include "parallel/memory.hpp"
 #include "parallel/parallel.hpp"
 #include "predicates/predicates.hpp"
@@ -35,7 +36,7 @@ struct DelaunayState {
   Runtime rt;
   InsertionRule rule = InsertionRule::kCircumcenter;
   BigVector<double> pts;          // 3 per vertex: distinct points in space-filling-curve order
-  BigVector<std::uint32_t> orig;  // per vertex: its input index
+  PackedIds orig;                 // per vertex: its input index
   // (input index, input index kept for it) of each merged duplicate, in input order; the
   // output builds tri.vertex_map from it, so that no per-input-point map lives beside the mesh
   std::vector<std::pair<std::uint32_t, std::uint32_t>> merged;
