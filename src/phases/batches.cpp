@@ -142,24 +142,41 @@ bool activate_next_level(DelaunayState& s, bool locate_points) {
   return true;
 }
 
-VertexId LastBatch::nth(std::size_t k) const {
-  // free_below(x) = the vertices below x not inserted; the answer is the first x with
-  // free_below(x + 1) = k + 1.
-  auto free_below = [&](std::size_t x) {
-    return x - static_cast<std::size_t>(std::lower_bound(in.begin(), in.end(), x) - in.begin());
-  };
-  std::size_t lo = 0, hi = vertices;
-  while (lo < hi) {
-    const std::size_t mid = lo + (hi - lo) / 2;
-    if (free_below(mid + 1) >= k + 1) hi = mid;
-    else lo = mid + 1;
-  }
-  return static_cast<VertexId>(lo);
+void LastBatch::reset(std::size_t vertices, TetId before_all) {
+  vertices_ = vertices, inserted_ = 0, before_all_ = before_all;
+  const std::size_t g = (vertices + kGroup - 1) / kGroup;
+  bits_.assign(g, 0);
+  start_.assign(g, kNoVertexTet);
+  free_before_.clear();
+  // The bits past the last vertex count as inserted, so that no one takes them for free ones.
+  if (vertices % kGroup) bits_[g - 1] = ~std::uint64_t{0} << (vertices % kGroup);
 }
 
-TetId LastBatch::start_of(VertexId v) const {
-  const auto j = std::lower_bound(in.begin(), in.end(), v) - in.begin();
-  return j == 0 ? before_all : tet[static_cast<std::size_t>(j - 1)];
+void LastBatch::add_inserted(VertexId v, TetId t) {
+  bits_[v / kGroup] |= std::uint64_t{1} << (v % kGroup);
+  start_[v / kGroup] = t;
+  ++inserted_;
+}
+
+void LastBatch::finish() {
+  TetId running = before_all_;
+  free_before_.resize(start_.size() + 1);
+  free_before_[0] = 0;
+  for (std::size_t g = 0; g < start_.size(); ++g) {
+    const TetId last_in_group = start_[g];
+    start_[g] = running;
+    if (last_in_group != kNoVertexTet) running = last_in_group;
+    free_before_[g + 1] = free_before_[g] + static_cast<std::uint32_t>(kGroup - std::popcount(bits_[g]));
+  }
+}
+
+VertexId LastBatch::nth(std::size_t k) const {
+  // The group: the last one with fewer than k + 1 free vertices before it.
+  const auto g = static_cast<std::size_t>(
+      std::upper_bound(free_before_.begin(), free_before_.end(), static_cast<std::uint32_t>(k)) - free_before_.begin() - 1);
+  std::size_t left = k - free_before_[g];
+  for (std::size_t i = 0;; ++i)
+    if (!(bits_[g] >> i & 1) && left-- == 0) return static_cast<VertexId>(g * kGroup + i);
 }
 
 std::optional<LastBatch> activate_next_cavity_batch(DelaunayState& s) {
@@ -170,26 +187,15 @@ std::optional<LastBatch> activate_next_cavity_batch(DelaunayState& s) {
 
 LastBatch activate_last_level(DelaunayState& s) {
   LastBatch b;
-  b.vertices = s.vertices();
   {
     const BigVector<TetId> vtet = tet_of_each_vertex(s);
-    // Sized first: grown by doubling, the two lists left 1 MB of freed blocks in the heap
-    // (resident, at the peak of the run) at 1M points.
-    const auto inserted = static_cast<std::size_t>(std::count(s.loc.begin(), s.loc.end(), kInserted));
-    b.in.reserve(inserted), b.tet.reserve(inserted);
-    TetId last = kNoVertexTet, first_known = kNoVertexTet;
-    for (VertexId v = 0; v < b.vertices; ++v) {
-      if (s.loc[v] != kInserted) continue;
-      if (vtet[v] != kNoVertexTet) last = vtet[v];
-      if (first_known == kNoVertexTet) first_known = last;
-      b.in.push_back(v);
-      b.tet.push_back(last);
-    }
-    for (TetId& t : b.tet) {  // (none in practice: every inserted vertex has a tet)
-      if (t != kNoVertexTet) break;
-      t = first_known;
-    }
-    b.before_all = first_known;
+    TetId first_known = kNoVertexTet;  // (every inserted vertex has a tet, in practice)
+    for (VertexId v = 0; v < s.vertices() && first_known == kNoVertexTet; ++v)
+      if (s.loc[v] == kInserted) first_known = vtet[v];
+    b.reset(s.vertices(), first_known);
+    for (VertexId v = 0; v < s.vertices(); ++v)
+      if (s.loc[v] == kInserted) b.add_inserted(v, vtet[v]);
+    b.finish();
   }
   BigVector<TetId>().swap(s.loc);
   BigVector<VertexId>().swap(s.pending);

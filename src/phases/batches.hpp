@@ -21,19 +21,40 @@ void assign_levels(DelaunayState& s);
 bool activate_next_level(DelaunayState& s, bool locate_points = true);
 
 // The last batch without a list or a location per vertex: it holds every vertex not yet
-// inserted, and each starts from the tet of the inserted vertex before it in curve order,
-// as activate_next_level() would give. At 1M points that is 1 MB instead of 7.5 (loc and
-// pending), at the moment the mesh grows to its full size.
-struct LastBatch {
-  BigVector<VertexId> in;   // the inserted vertices, by id
-  BigVector<TetId> tet;     // tet[j]: a tet of in[j] (or of the one before it, if it has none)
-  TetId before_all = 0;     // the start of the vertices before in[0]: the first known tet
-  std::size_t vertices = 0;
-  std::size_t size() const { return vertices - in.size(); }
+// inserted, known from a bitmap of the inserted ones. Each group of 64 vertices has a start:
+// the tet of the last inserted vertex before the group (the cavity kernel walks from the
+// last insertion as a rule; a start serves only a run's first point and a point whose walk
+// from there failed). At 1M points that is 0.25 MB instead of 7.5 (loc and pending), or 1 MB
+// (a list of the inserted vertices with a tet each), at the moment the mesh grows to its
+// full size.
+class LastBatch {
+ public:
+  static constexpr std::size_t kGroup = 64;
+  // Empty, for `vertices` vertices; `before_all` starts the vertices before every inserted one.
+  void reset(std::size_t vertices, TetId before_all);
+  // Marks v inserted, with t a tet of it; in increasing order of v.
+  void add_inserted(VertexId v, TetId t);
+  // After the last add_inserted(): the groups' starts and counts.
+  void finish();
+
+  bool inserted(VertexId v) const { return bits_[v / kGroup] >> (v % kGroup) & 1; }
+  std::size_t vertices() const { return vertices_; }
+  std::size_t size() const { return vertices_ - inserted_; }  // the vertices not inserted
   // The k-th (from 0) vertex not inserted; k < size().
   VertexId nth(std::size_t k) const;
-  // The start of vertex v (not inserted): the tet of the last inserted vertex before it.
-  TetId start_of(VertexId v) const;
+  // The start of v's group (see above).
+  TetId start_of(VertexId v) const { return start_[v / kGroup]; }
+  // Group g's start, for a pass to check (each group belongs to the run that holds its first
+  // vertex).
+  TetId& group_start(std::size_t g) { return start_[g]; }
+  std::size_t groups() const { return start_.size(); }
+
+ private:
+  BigVector<std::uint64_t> bits_;        // bit v % 64 of word v / 64: v is inserted
+  BigVector<TetId> start_;               // per group (before finish(): its last inserted's tet)
+  BigVector<std::uint32_t> free_before_;  // per group: the vertices not inserted before it
+  TetId before_all_ = 0;
+  std::size_t vertices_ = 0, inserted_ = 0;
 };
 
 // Activates the last level (s.active_level must be 1) as a LastBatch, and frees loc,

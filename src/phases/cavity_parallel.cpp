@@ -147,14 +147,14 @@ class BatchPoints {
       });
       return;
     }
-    // The last batch: run k checks the starts of the inserted vertices in its range, and
+    // The last batch: run k checks the starts of the groups that begin in its range, and
     // the one it enters with (read first: it may be the run before's to check).
     entry_.resize(parts);
     for (int k = 0; k < parts; ++k) entry_[k] = last_->start_of(lo(ins[k]));
     parallel_tasks(s_.rt, parts, [&](int k) {
       entry_[k] = ins[k].owned_start(entry_[k]);
-      for (std::size_t j = first_in(ins[k]); j < last_->in.size() && last_->in[j] < hi(ins[k]); ++j)
-        last_->tet[j] = ins[k].owned_start(last_->tet[j]);
+      for (std::size_t g = first_group(ins[k]); g < last_->groups() && g * LastBatch::kGroup < hi(ins[k]); ++g)
+        last_->group_start(g) = ins[k].owned_start(last_->group_start(g));
     });
   }
 
@@ -165,14 +165,10 @@ class BatchPoints {
       return;
     }
     TetId start = entry_[k];
-    std::size_t j = first_in(in);
-    const VertexId end = hi(in);
-    for (VertexId v = lo(in); v < end; ++v) {
-      if (j < last_->in.size() && last_->in[j] == v) {
-        start = last_->tet[j++];
-        continue;
-      }
-      f(v, start);
+    const VertexId begin = lo(in), end = hi(in);
+    for (VertexId v = begin; v < end; ++v) {
+      if (v % LastBatch::kGroup == 0 && v != begin) start = last_->start_of(v);
+      if (!last_->inserted(v)) f(v, start);
     }
   }
 
@@ -181,8 +177,8 @@ class BatchPoints {
   VertexId hi(const CavityInserter<Range>& in) const {
     return static_cast<VertexId>(std::min<std::size_t>(in.range().hi, s_.vertices()));
   }
-  std::size_t first_in(const CavityInserter<Range>& in) const {
-    return static_cast<std::size_t>(std::lower_bound(last_->in.begin(), last_->in.end(), lo(in)) - last_->in.begin());
+  std::size_t first_group(const CavityInserter<Range>& in) const {  // the first that begins in it
+    return (std::size_t{lo(in)} + LastBatch::kGroup - 1) / LastBatch::kGroup;
   }
 
   DelaunayState& s_;

@@ -256,20 +256,24 @@ TEST(Degenerate, GridCoplanarQuadsFlip44) {
             test::canonical_tets(test::cgal_delaunay(xyz.data(), xyz.size() / 3)));
 }
 
-// The last batch's points without a list: vertices 2, 3 and 7 of 10 inserted.
+// The last batch's points without a list: 200 vertices in four groups of 64, some inserted
+// (vertex v with tet 10 v); each group starts from the last inserted vertex before it.
 TEST(Batches, LastBatchNumbersTheFreeVerticesAndTheirStarts) {
+  const std::vector<VertexId> in = {2, 3, 70, 130, 131, 199};
   LastBatch b;
-  b.vertices = 10;
-  b.in = {2, 3, 7};
-  b.tet = {20, 30, 70};
-  b.before_all = 5;
-  ASSERT_EQ(b.size(), 7u);
-  const VertexId free[7] = {0, 1, 4, 5, 6, 8, 9};
-  const TetId start[7] = {5, 5, 30, 30, 30, 70, 70};
-  for (std::size_t k = 0; k < 7; ++k) {
-    EXPECT_EQ(b.nth(k), free[k]) << k;
-    EXPECT_EQ(b.start_of(free[k]), start[k]) << k;
+  b.reset(200, 5);
+  for (VertexId v : in) b.add_inserted(v, 10 * v);
+  b.finish();
+  ASSERT_EQ(b.size(), 194u);
+  ASSERT_EQ(b.groups(), 4u);
+  std::size_t k = 0;
+  for (VertexId v = 0; v < 200; ++v) {
+    const bool is_in = std::find(in.begin(), in.end(), v) != in.end();
+    EXPECT_EQ(b.inserted(v), is_in) << v;
+    if (!is_in) EXPECT_EQ(b.nth(k++), v) << k - 1;
   }
+  const TetId start[4] = {5, 30, 700, 1310};  // before all, then 3, 70 and 131 (not 130)
+  for (VertexId v = 0; v < 200; ++v) EXPECT_EQ(b.start_of(v), start[v / 64]) << v;
 }
 
 // On a spherical shell most points lie outside the hull of the points inserted before them,
