@@ -123,7 +123,10 @@ class alignas(64) CavityInserter {
   void link_pair(FacetRef r, std::uint8_t i, std::uint8_t j);
   void link_by_sort(std::size_t nb);
 
-  static constexpr std::size_t kIds = 128;  // local ids of boundary vertices, 1..kIds-1
+  // Local ids of boundary vertices, 1..kIds-1. 64: a table of 16 KB (with 128, 64 KB, and
+  // four inserters are alive in the slab pass, at the peak); of 1M points on a sphere shell,
+  // 56 cavities then take link_by_sort(), none of the other distributions' or a 64^3 lattice's.
+  static constexpr std::size_t kIds = 64;
   std::vector<FacetRef> pairs_ = std::vector<FacetRef>(kIds * kIds, kNoFacet);
   std::array<VertexId, kIds> named_;  // the vertices with an id, n_named_ of them
   std::size_t n_named_ = 0;

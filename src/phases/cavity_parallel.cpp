@@ -73,35 +73,41 @@ void slab_pass(DelaunayState& s, const std::vector<CavityInserter<Range>>& runs,
   int axis = 0;
   for (int a = 1; a < 3; ++a)
     if (hi[a] - lo[a] > hi[axis] - lo[axis]) axis = a;
+  // The cuts at quantiles of a sample (a list of all the points' coordinates and one of each
+  // slab's points were 0.7 MB at the peak of 1M points; the slabs need only be about even).
   std::vector<double> cut(parts + 1);
   {
-    std::vector<double> x(m);
-    for (std::size_t j = 0; j < m; ++j) x[j] = s.point(rest.v[j])[axis];
+    const std::size_t samples = std::min<std::size_t>(m, 4096);
+    std::vector<double> x(samples);
+    for (std::size_t i = 0; i < samples; ++i) x[i] = s.point(rest.v[i * m / samples])[axis];
     cut[0] = -std::numeric_limits<double>::infinity(), cut[parts] = std::numeric_limits<double>::infinity();
     for (int k = 1; k < parts; ++k) {
-      std::nth_element(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(m * k / parts), x.end());
-      cut[k] = x[m * k / parts];
+      std::nth_element(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(samples * k / parts), x.end());
+      cut[k] = x[samples * k / parts];
     }
   }
-  std::vector<std::vector<std::uint32_t>> mine(parts);  // (m < 2^32: these are vertices)
-  for (std::size_t j = 0; j < m; ++j) {
-    const double c = s.point(rest.v[j])[axis];
-    mine[std::upper_bound(cut.begin() + 1, cut.end() - 1, c) - cut.begin() - 1].push_back(static_cast<std::uint32_t>(j));
-  }
+  auto slab_of = [&](std::size_t j) {
+    return static_cast<int>(std::upper_bound(cut.begin() + 1, cut.end() - 1, s.point(rest.v[j])[axis]) - cut.begin() - 1);
+  };
+  std::vector<std::size_t> count(parts, 0);
+  for (std::size_t j = 0; j < m; ++j) ++count[slab_of(j)];
   std::vector<CavityInserter<Slab>> ins;
   std::vector<std::vector<TetId>> lists(parts);
   ins.reserve(parts);
   for (int k = 0; k < parts; ++k) {
     runs[k].release_freed(s.free_slots);
-    const auto need = static_cast<std::size_t>(s.cavity_rate * double(mine[k].size())) + kMargin;
+    const auto need = static_cast<std::size_t>(s.cavity_rate * double(count[k])) + kMargin;
     ins.emplace_back(s, Slab{s.pts.data(), axis, cut[k], cut[k + 1]}, topped_up(s, runs[k].unused_block(), need, lists[k]));
   }
   // The start tets are checked before any thread writes, as in the first pass.
+  // Each slab's thread goes through all the points for its own.
   parallel_tasks(s.rt, parts, [&](int k) {
-    for (std::uint32_t j : mine[k]) rest.start[j] = ins[k].owned_start(rest.start[j]);
+    for (std::size_t j = 0; j < m; ++j)
+      if (slab_of(j) == k) rest.start[j] = ins[k].owned_start(rest.start[j]);
   });
   parallel_tasks(s.rt, parts, [&](int k) {
-    for (std::uint32_t j : mine[k]) {
+    for (std::size_t j = 0; j < m; ++j) {
+      if (slab_of(j) != k) continue;
       TetId& t = rest.start[j];
       if (ins[k].insert(rest.v[j], t == kNoStart ? kNoTet : t)) t = kInserted;
     }
@@ -114,19 +120,27 @@ void slab_pass(DelaunayState& s, const std::vector<CavityInserter<Range>>& runs,
 // last insertion of their own run (walks never leave the range now, so only slots can end
 // it). With one run these are the points its slots did not cover: insert_remaining() would
 // take them too, but its per-tet marks cost 4 bytes per tet (sphere shell, 1M points,
-// 1 thread: 508 points, peak 339 -> 286 MB).
+// 1 thread: 508 points, peak 339 -> 286 MB). Slots at the batch's rate and a small margin,
+// again for the points a round's slots did not cover: slots taken and not used stay dead,
+// faulted in (with 7 per point and a margin of 4096, 5,000 of them at 1M points).
 void serial_pass(DelaunayState& s, TetId hint, Stopped& rest, CavityBatchStats& out) {
-  std::vector<TetId> given;
-  CavityInserter<Range> all(s, Range{0, 0xFFFFFFF0u}, take_slots(s, 7 * rest.size() + kMargin, given));
-  for (std::size_t i = 0; i < rest.size(); ++i) {
-    const TetId t = rest.start[i];
-    const TetId st = t < s.mesh.size() && !s.mesh.is_dead(t) ? t : kNoTet;
-    if (all.hint == kNoTet && st == kNoTet) all.hint = hint;
-    if (all.insert(rest.v[i], st)) rest.start[i] = kInserted;
+  constexpr std::size_t kSerialMargin = 256;
+  for (std::size_t before = rest.size() + 1; !rest.empty() && rest.size() < before;) {
+    before = rest.size();
+    std::vector<TetId> given;
+    const auto need = static_cast<std::size_t>(s.cavity_rate * double(rest.size())) + kSerialMargin;
+    CavityInserter<Range> all(s, Range{0, 0xFFFFFFF0u}, take_slots(s, need, given));
+    for (std::size_t i = 0; i < rest.size(); ++i) {
+      const TetId t = rest.start[i];
+      const TetId st = t < s.mesh.size() && !s.mesh.is_dead(t) ? t : kNoTet;
+      if (all.hint == kNoTet && st == kNoTet) all.hint = hint;
+      if (all.insert(rest.v[i], st)) rest.start[i] = kInserted;
+    }
+    all.release(s.free_slots);
+    out.sorted += all.sorted;
+    if (all.hint != kNoTet) hint = all.hint;
+    rest.keep_left(s.loc);
   }
-  all.release(s.free_slots);
-  out.sorted += all.sorted;
-  rest.keep_left(s.loc);
 }
 
 // A batch's points for the first pass, from the pending list and loc (every batch but the
