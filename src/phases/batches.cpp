@@ -50,7 +50,8 @@ BigVector<TetId> tet_of_each_vertex(const DelaunayState& s) {
 
 // Hull seeds: the vertex farthest from the bounding box's centre in each cell of a cube map
 // of directions (6 faces of g x g cells, g^2 about sqrt(n) / 1.5 and g <= 32: 4704 cells at
-// 1.4M points). They lie near the hull of the whole input, and they join the first batch.
+// 1.4M points). They lie near the hull of the whole input, and they join the flip kernel's
+// first batch.
 //
 // Why: a point outside the current hull can only be inserted together with its whole patch
 // of visible hull facets and the ring around it (insert.cpp), so while the hull is small
@@ -100,7 +101,11 @@ void assign_levels(DelaunayState& s) {
     s.level[v] = static_cast<std::uint8_t>(std::min(z, top));
   });
   s.active_level = top;
-  if (top > 0) {
+  // The cavity kernel inserts a point outside the hull as any other (its cavity takes the
+  // ghost tets that see it), so it does without the seeds: at 1M points they cost 0.03 s of
+  // set-up and 0.04 s of the first batch (4,000 points more, one by one, into a small mesh),
+  // and saved no work later (without: 3% fewer orientation tests, 0.3-1% more insphere).
+  if (top > 0 && s.flip_scratch) {
     const int g = std::clamp(static_cast<int>(std::lround(std::sqrt(std::sqrt(double(nv)) / 1.5))), 1, 32);
     for (VertexId v : hull_seeds(s, g)) s.level[v] = static_cast<std::uint8_t>(top);
   }

@@ -10,8 +10,8 @@ namespace dt3 {
 
 // In set-up, before the first batch is located (loc marks the first tet's corners): gives
 // every vertex a level from a hash of its id (level >= k with probability 8^-k, capped so the
-// first batch has a few hundred points or more) and puts the top level's other vertices in
-// pending.
+// first batch has a few hundred points or more), adds the hull seeds to the first batch for
+// the flip kernel (s.flip_scratch), and puts the top level's other vertices in pending.
 void assign_levels(DelaunayState& s);
 
 // Adds the next level's vertices to the pending list (which stays sorted by id), each
