@@ -39,7 +39,12 @@ void atomic_max_tet(TetId& word, TetId value) {  // kNoVertexTet counts as below
 
 // A tet of each inserted vertex: the largest id among its real tets (deterministic).
 BigVector<TetId> tet_of_each_vertex(const DelaunayState& s) {
-  BigVector<TetId> vtet(s.vertices(), kNoVertexTet);
+  // Reserved as a huge-page mapping (4 MiB at least): at 1M points the array is 4 MB, just
+  // under the size from which a mapping gets huge pages, and faulting it in 4 KiB pages took
+  // 12 ms of each batch's activation (the last has 2 MiB of it for nothing, for a moment).
+  BigVector<TetId> vtet;
+  vtet.reserve(std::max(s.vertices(), kHugeMin / sizeof(TetId)));
+  vtet.resize(s.vertices(), kNoVertexTet);
   parallel_for(s.rt, s.mesh.size(), [&](std::size_t i) {
     const TetId t = static_cast<TetId>(i);
     if (s.mesh.is_dead(t) || s.mesh.is_ghost(t)) return;
