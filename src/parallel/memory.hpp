@@ -66,6 +66,17 @@ void reserve_huge(std::vector<T, A>& v, std::size_t n) {
   advise_huge_pages(v.data(), v.capacity() * sizeof(T));
 }
 
+// Makes room for n elements of a BigVector that is not alive at the peak, in whole 2 MiB
+// pages, so that all of it gets huge pages: a page fault costs about as much for 4 KiB as for 2 MiB
+// here, and arrays of a few MB (one entry per point at 1M points) took 12 ms each to fault
+// in 4 KiB pages. The tail of the last page may then become resident for nothing.
+template <class T, class A>
+void reserve_scratch(std::vector<T, A>& v, std::size_t n) {
+  constexpr std::size_t kPage = std::size_t{2} << 20;
+  const std::size_t bytes = (std::max(n * sizeof(T), kPage) + kPage - 1) / kPage * kPage;
+  v.reserve(bytes / sizeof(T));
+}
+
 // Grows v to at least n elements filled with `value`; capacity grows by half at least, so a
 // run of small growths reallocates rarely.
 template <class T, class A>
@@ -89,7 +100,7 @@ inline constexpr bool kMapArrays = true;
 inline constexpr bool kMapArrays = true;
 #endif
 inline constexpr std::size_t kMapMin = std::size_t{1} << 17;   // mapped on its own from here
-inline constexpr std::size_t kHugeMin = std::size_t{4} << 20;  // 2 MiB-aligned, huge pages
+inline constexpr std::size_t kHugeMin = std::size_t{2} << 20;  // 2 MiB-aligned, huge pages
 
 inline std::size_t mapped_length(std::size_t bytes) { return (bytes + 4095) & ~std::size_t{4095}; }
 

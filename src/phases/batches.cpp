@@ -39,11 +39,10 @@ void atomic_max_tet(TetId& word, TetId value) {  // kNoVertexTet counts as below
 
 // A tet of each inserted vertex: the largest id among its real tets (deterministic).
 BigVector<TetId> tet_of_each_vertex(const DelaunayState& s) {
-  // Reserved as a huge-page mapping (4 MiB at least): at 1M points the array is 4 MB, just
-  // under the size from which a mapping gets huge pages, and faulting it in 4 KiB pages took
-  // 12 ms of each batch's activation (the last has 2 MiB of it for nothing, for a moment).
+  // In huge pages: faulted in 4 KiB pages, the 4 MB of 1M points took 12 ms of each batch's
+  // activation.
   BigVector<TetId> vtet;
-  vtet.reserve(std::max(s.vertices(), kHugeMin / sizeof(TetId)));
+  reserve_scratch(vtet, s.vertices());
   vtet.resize(s.vertices(), kNoVertexTet);
   parallel_for(s.rt, s.mesh.size(), [&](std::size_t i) {
     const TetId t = static_cast<TetId>(i);
@@ -100,6 +99,7 @@ void assign_levels(DelaunayState& s) {
   const std::size_t nv = s.vertices();
   int top = 0;
   while (top < 10 && (nv >> (3 * (top + 1))) >= kFirstBatch) ++top;
+  reserve_scratch(s.level, nv);
   s.level.resize(nv);
   parallel_for(s.rt, nv, [&](std::size_t v) {
     int z = __builtin_ctzll(mix(v) | (1ull << 63)) / 3;
