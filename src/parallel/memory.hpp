@@ -67,9 +67,9 @@ void reserve_huge(std::vector<T, A>& v, std::size_t n) {
 }
 
 // Makes room for n elements of a BigVector that is not alive at the peak, in whole 2 MiB
-// pages, so that all of it gets huge pages: a page fault costs about as much for 4 KiB as for 2 MiB
-// here, and arrays of a few MB (one entry per point at 1M points) took 12 ms each to fault
-// in 4 KiB pages. The tail of the last page may then become resident for nothing.
+// pages, so that all of it gets huge pages: faulting memory in 4 KiB pages costs several times
+// as much per byte here (an array of 4 MB, one entry per point at 1M points, took 12 ms). The
+// tail of the last page may then become resident for nothing.
 template <class T, class A>
 void reserve_scratch(std::vector<T, A>& v, std::size_t n) {
   constexpr std::size_t kPage = std::size_t{2} << 20;
