@@ -122,7 +122,8 @@ void slab_pass(DelaunayState& s, const std::vector<CavityInserter<Range>>& runs,
 // take them too, but its per-tet marks cost 4 bytes per tet (sphere shell, 1M points,
 // 1 thread: 508 points, peak 339 -> 286 MB). Slots at the batch's rate and a small margin,
 // again for the points a round's slots did not cover: slots taken and not used stay dead,
-// faulted in (with 7 per point and a margin of 4096, 5,000 of them at 1M points).
+// faulted in (7 per point and a margin of 4096 came to about 5,000 more than 1M uniform
+// points' serial pass used).
 void serial_pass(DelaunayState& s, TetId hint, Stopped& rest, CavityBatchStats& out) {
   constexpr std::size_t kSerialMargin = 256;
   for (std::size_t before = rest.size() + 1; !rest.empty() && rest.size() < before;) {
