@@ -44,8 +44,12 @@ BigVector<TetId> tet_of_each_vertex(const DelaunayState& s) {
   BigVector<TetId> vtet;
   reserve_scratch(vtet, s.vertices());
   vtet.resize(s.vertices(), kNoVertexTet);
-  parallel_for(s.rt, s.mesh.size(), [&](std::size_t i) {
-    const TetId t = static_cast<TetId>(i);
+  // In descending order: the first tet of a vertex that a thread meets is its largest there,
+  // so the later ones fail the relaxed test and cost no exchange (ascending, nearly every one
+  // did).
+  const std::size_t slots = s.mesh.size();
+  parallel_for(s.rt, slots, [&](std::size_t i) {
+    const TetId t = static_cast<TetId>(slots - 1 - i);
     if (s.mesh.is_dead(t) || s.mesh.is_ghost(t)) return;
     for (int k = 0; k < 4; ++k) atomic_max_tet(vtet[s.mesh.vertex(t, k)], t);
   });
