@@ -45,12 +45,13 @@ void DelaunayState::allocate(std::size_t k, std::vector<TetId>& out) {
 
 TetId DelaunayState::grow(std::size_t k) {
   const std::size_t first = mesh.size();
-  if (void* spare = mesh.spare_bytes(k))
+  void* spare = mesh.spare_bytes(k);
+  if (spare)
     small_pages_at_end(mesh.reserved_begin(), spare, static_cast<char*>(spare) + TetMesh::kRecordBytes * k,
                        mesh.reserved_end());
   // Fault the new records in on every thread first (page zeroing is most of a big growth);
   // resize() then only writes them.
-  if (void* spare = mesh.spare_bytes(k); spare && k >= (std::size_t{1} << 16)) {
+  if (spare && k >= (std::size_t{1} << 16)) {
     constexpr std::uintptr_t kChunk = std::uintptr_t{2} << 20;  // whole huge pages per task
     const auto a = reinterpret_cast<std::uintptr_t>(spare), e = a + TetMesh::kRecordBytes * k;
     const std::uintptr_t base = a & ~(kChunk - 1);

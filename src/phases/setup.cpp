@@ -203,7 +203,6 @@ void build_first_mesh(DelaunayState& s, const VertexId v[4]) {
 // for nothing.
 void locate_first_batch(DelaunayState& s, const VertexId first[4]) {
   const std::size_t nv = s.vertices();
-  reserve_huge(s.loc, nv);
   reserve_scratch(s.loc, nv);  // (freed before the last batch)
   s.loc.assign(nv, 0);
   if (s.flip_scratch) s.nonstrict.assign(nv, 0);  // (the cavity kernel never splits 1-4)
