@@ -1,7 +1,7 @@
 // setup.cpp - set-up phase: validate, sort along a space-filling curve, merge duplicates,
 // build the first tetrahedron with its four ghosts, assign the batches, locate the first one.
 //
-// Invariants established: pts holds distinct points in Morton order; vertex ids index pts;
+// Invariants established: pts holds distinct points in Hilbert order; vertex ids index pts;
 // the mesh is one positive tet plus four ghosts; every vertex has its level and pending holds
 // the first batch's (batches.hpp), each with loc = the tet that holds it (inside the tet, or
 // strictly beyond a ghost's hull facet) and nonstrict = 1 when it lies on the tet's boundary
@@ -12,6 +12,7 @@
 #include <string>
 
 #include "dt3/error.hpp"
+#include "order/hilbert.hpp"
 #include "order/radix_sort.hpp"
 #include "parallel/memory.hpp"
 #include "phases/batches.hpp"
@@ -39,17 +40,7 @@ void validate(const double* xyz, std::size_t n) {
                 "input has " + std::to_string(n) + " points: at least 4 are needed for tetrahedra");
 }
 
-std::uint64_t spread3(std::uint64_t x) {  // 21 bits -> every third bit
-  x &= 0x1fffff;
-  x = (x | x << 32) & 0x1f00000000ffffULL;
-  x = (x | x << 16) & 0x1f0000ff0000ffULL;
-  x = (x | x << 8) & 0x100f00f00f00f00fULL;
-  x = (x | x << 4) & 0x10c30c30c30c30c3ULL;
-  x = (x | x << 2) & 0x1249249249249249ULL;
-  return x;
-}
-
-// Sorts by Morton key, merges exact duplicates (the lowest input index is kept).
+// Sorts by Hilbert index (order/hilbert.hpp), merges exact duplicates (the lowest input index is kept).
 void sort_and_merge(DelaunayState& s, const double* xyz, std::size_t n, Triangulation& tri) {
   double lo[3] = {xyz[0], xyz[1], xyz[2]}, hi[3] = {xyz[0], xyz[1], xyz[2]};
   for (std::size_t i = 0; i < n; ++i)
@@ -64,12 +55,12 @@ void sort_and_merge(DelaunayState& s, const double* xyz, std::size_t n, Triangul
   reserve_huge(keyed, n);
   keyed.resize(n);
   parallel_for(s.rt, n, [&](std::size_t i) {
-    std::uint64_t key = 0;
+    std::uint32_t c[3];
     for (int k = 0; k < 3; ++k) {
-      double q = (xyz[3 * i + k] - lo[k]) * scale[k];
-      key |= spread3(static_cast<std::uint64_t>(std::min(std::max(q, 0.0), 2097151.0))) << k;
+      const double q = (xyz[3 * i + k] - lo[k]) * scale[k];
+      c[k] = static_cast<std::uint32_t>(std::min(std::max(q, 0.0), 2097151.0));
     }
-    keyed[i] = {key, static_cast<std::uint32_t>(i)};
+    keyed[i] = {curve_key(c[0], c[1], c[2]), static_cast<std::uint32_t>(i)};
   });
   radix_sort(s.rt, keyed, 63);
   // Equal points have equal keys: order each run of equal keys by coordinates (stable, so the

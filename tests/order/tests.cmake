@@ -1,2 +1,2 @@
 # tests of src/order (paths relative to tests/)
-dt3_add_test(test_packed_ids SOURCES order/test_packed_ids.cpp)
+dt3_add_test(test_order SOURCES order/test_packed_ids.cpp order/test_hilbert.cpp)
