@@ -20,10 +20,10 @@ void check_tet_slots(std::size_t slots) {
 
 void TetMesh::resize(std::size_t slots) {
   check_tet_slots(slots);
-  std::size_t old = size();
+  // New slots are dead: every word kDeadVertex. Their links mean nothing (a killed slot keeps
+  // its old ones too) and nothing reads them; a second pass that wrote kNoFacet there took
+  // 11 ms of one thread for the last batch of 1M points (6M slots; the fill itself, 7 ms).
   grow_to(data_, 8 * slots, static_cast<std::int32_t>(kDeadVertex));
-  for (std::size_t t = old; t < slots; ++t)
-    for (int f = 0; f < 4; ++f) neighbors(static_cast<TetId>(t))[f] = kNoFacet;
 }
 
 void TetMesh::reserve(std::size_t slots) {
