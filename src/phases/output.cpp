@@ -44,19 +44,64 @@ void release_tail(std::vector<std::int32_t>& v, std::size_t used) {
   if (hi > lo) madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_DONTNEED);
 }
 
-// The bits set in x. Without popcnt in the target (x86-64's baseline has none) GCC makes
-// __builtin_popcountll a call into libgcc, and the numbering below counts once per link:
-// that call was 1.2% of a 1M-point run.
-inline std::uint32_t bits_set(std::uint64_t x) {
-#if defined(__POPCNT__) || !(defined(__x86_64__) || defined(__i386__))
-  return static_cast<std::uint32_t>(__builtin_popcountll(x));
+// Output numbers as ranks in slot order, from a bitmap of the real tets and a count per 64
+// slots: a number costs two reads and a bit count. Pass 2 counts once per link, and x86-64's
+// baseline has no popcnt instruction (GCC makes __builtin_popcountll a call into libgcc, 1.2%
+// of a 1M-point run; counted inline by shifts and masks, pass 2 took 60 ms with 2 threads),
+// so there it is compiled a second time for CPUs that have one (every x86-64 CPU since
+// 2008-9; 26 ms), picked at run time.
+struct Numbering {
+  const std::uint64_t* bits;
+  const std::uint32_t* before;
+
+  bool real(TetId t) const { return bits[t >> 6] >> (t & 63) & 1; }
+  template <bool kPopcnt>
+  static std::uint32_t bits_set(std::uint64_t x) {
+    if constexpr (kPopcnt) {
+      return static_cast<std::uint32_t>(__builtin_popcountll(x));
+    } else {
+      x -= (x >> 1) & 0x5555555555555555ull;
+      x = (x & 0x3333333333333333ull) + ((x >> 2) & 0x3333333333333333ull);
+      x = (x + (x >> 4)) & 0x0F0F0F0F0F0F0F0Full;
+      return static_cast<std::uint32_t>((x * 0x0101010101010101ull) >> 56);
+    }
+  }
+  template <bool kPopcnt>
+  FacetRef of(TetId t) const {  // kNoTet (-1 as int32) for ghosts
+    const std::uint64_t b = bits[t >> 6], below = b & ((std::uint64_t{1} << (t & 63)) - 1);
+    return (b >> (t & 63) & 1) ? before[t >> 6] + bits_set<kPopcnt>(below) : kNoTet;
+  }
+};
+
+#if defined(__GNUC__)
+#define DT3_FLATTEN __attribute__((always_inline)) inline
 #else
-  x -= (x >> 1) & 0x5555555555555555ull;
-  x = (x & 0x3333333333333333ull) + ((x >> 2) & 0x3333333333333333ull);
-  x = (x + (x >> 4)) & 0x0F0F0F0F0F0F0F0Full;
-  return static_cast<std::uint32_t>((x * 0x0101010101010101ull) >> 56);
+#define DT3_FLATTEN inline
 #endif
+
+// Pass 2 over slots [lo, hi): each real tet's links become output neighbour numbers.
+template <bool kPopcnt>
+DT3_FLATTEN void renumber_links(TetMesh& mesh, const Numbering& num, std::size_t lo, std::size_t hi) {
+  for (std::size_t i = lo; i < hi; ++i) {
+    const TetId t = static_cast<TetId>(i);
+    if (!num.real(t)) continue;
+    FacetRef* nb = mesh.neighbors(t);
+    for (int k = 0; k < 4; ++k) nb[k] = num.of<kPopcnt>(ref_tet(nb[k]));
+  }
 }
+
+#if (defined(__x86_64__) || defined(__i386__)) && defined(__GNUC__) && !defined(__POPCNT__)
+__attribute__((target("popcnt"))) void renumber_links_popcnt(TetMesh& mesh, const Numbering& num,
+                                                              std::size_t lo, std::size_t hi) {
+  renumber_links<true>(mesh, num, lo, hi);
+}
+bool have_popcnt() { return __builtin_cpu_supports("popcnt"); }
+#else
+void renumber_links_popcnt(TetMesh& mesh, const Numbering& num, std::size_t lo, std::size_t hi) {
+  renumber_links<true>(mesh, num, lo, hi);
+}
+bool have_popcnt() { return true; }  // the target has it, or the builtin is the best count there
+#endif
 
 // The input index of each vertex (orig unpacked), in tri.vertex_map's storage: its pages are
 // faulted in here once and serve twice, as the lookup of pass 3 and then as the map (fresh
@@ -91,8 +136,8 @@ void write_output(DelaunayState& s, Triangulation& tri) {
   release_scratch(s);
   TetMesh& mesh = s.mesh;
   const std::size_t slots = mesh.size();
-  // Pass 1: output numbers as ranks in slot order, from a bitmap of the real tets and a count
-  // per 64 slots (a number costs two reads; the records keep their vertices for pass 3).
+  // Pass 1: the bitmap of the real tets and the counts before each 64 slots (the records
+  // keep their vertices for pass 3).
   const std::size_t words64 = (slots + 63) / 64;
   std::vector<std::uint64_t> bits(words64, 0);
   std::vector<std::uint32_t> before(words64 + 1, 0);
@@ -105,19 +150,16 @@ void write_output(DelaunayState& s, Triangulation& tri) {
     bits[w] = b;
   });
   for (std::size_t w = 0; w < words64; ++w)
-    before[w + 1] = before[w] + bits_set(bits[w]);
+    before[w + 1] = before[w] + Numbering::bits_set<false>(bits[w]);
   const std::size_t m = before[words64];
-  auto number = [&](TetId t) -> FacetRef {  // kNoTet (-1 as int32) for ghosts
-    const std::uint64_t b = bits[t >> 6], below = b & ((std::uint64_t{1} << (t & 63)) - 1);
-    return (b >> (t & 63) & 1) ? before[t >> 6] + bits_set(below)
-                               : kNoTet;
-  };
+  const Numbering num{bits.data(), before.data()};
   // Pass 2: links become output neighbour numbers.
-  parallel_for(s.rt, slots, [&](std::size_t i) {
-    const TetId t = static_cast<TetId>(i);
-    if (number(t) == kNoTet) return;
-    FacetRef* nb = mesh.neighbors(t);
-    for (int k = 0; k < 4; ++k) nb[k] = number(ref_tet(nb[k]));
+  const bool popcnt = have_popcnt();
+  constexpr std::size_t kSlots = 4096;
+  parallel_for(s.rt, (slots + kSlots - 1) / kSlots, [&](std::size_t c) {
+    const std::size_t lo = c * kSlots, hi = std::min(slots, lo + kSlots);
+    if (popcnt) renumber_links_popcnt(mesh, num, lo, hi);
+    else renumber_links<false>(mesh, num, lo, hi);
   });
   const std::uint32_t* orig = unpack_orig(s, tri);
   // Pass 3, in slot order (see the invariant at the top): the vertices go to tri.tets, grown
@@ -139,7 +181,7 @@ void write_output(DelaunayState& s, Triangulation& tri) {
     out = tri.tets.data();
     std::int32_t* w = words.data();
     for (std::size_t t = t0; t < t1; ++t) {
-      if (!(bits[t >> 6] >> (t & 63) & 1)) continue;
+      if (!num.real(static_cast<TetId>(t))) continue;
       for (int k = 0; k < 4; ++k) out[4 * o + k] = orig[static_cast<VertexId>(w[8 * t + k])];
       for (int k = 0; k < 4; ++k) w[4 * o + k] = w[8 * t + 4 + k];  // 4 o + 3 < 8 t + 4
       ++o;
