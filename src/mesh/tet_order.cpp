@@ -12,7 +12,7 @@ void sort_tets_by_vertex(const Runtime& rt, TetMesh& mesh, std::vector<TetId>& n
   const std::size_t slots = mesh.size();
   std::size_t live = 0;
   {
-    BigVector<KeyedIndex> items;
+    KeyedList items;
     std::vector<std::uint32_t> scan;
     compact(
         rt, slots, [&](std::size_t t) { return !mesh.is_dead(static_cast<TetId>(t)); },

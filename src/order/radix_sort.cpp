@@ -7,14 +7,14 @@
 
 namespace dt3 {
 
-void radix_sort(const Runtime& rt, BigVector<KeyedIndex>& items, int key_bits) {
+void radix_sort(const Runtime& rt, KeyedList& items, int key_bits) {
   constexpr int kDigit = 8, kBuckets = 1 << kDigit;
   const std::size_t n = items.size();
   if (n < 2) return;
   const int chunks = (n < 65536 || rt.threads <= 1) ? 1 : rt.threads;
-  BigVector<KeyedIndex> other;
+  KeyedList other;
   reserve_huge(other, n);  // fresh 4 KiB pages cost several times the sort itself
-  other.resize(n);
+  other.resize(n);  // (uninitialized: the first pass's scatter writes all of it)
   std::vector<std::size_t> offset(std::size_t(chunks) * kBuckets);
   auto begin_of = [&](int c) { return n * std::size_t(c) / std::size_t(chunks); };
   for (int shift = 0; shift < key_bits; shift += kDigit) {

@@ -18,7 +18,10 @@ struct KeyedIndex {
   std::uint32_t index;
 };
 
+// Written whole before the sort (FillVector: no zeroing first).
+using KeyedList = FillVector<KeyedIndex>;
+
 // Sorts by key, stably; only the low `key_bits` bits of the keys are looked at.
-void radix_sort(const Runtime& rt, BigVector<KeyedIndex>& items, int key_bits = 64);
+void radix_sort(const Runtime& rt, KeyedList& items, int key_bits = 64);
 
 }  // namespace dt3

@@ -13,6 +13,8 @@
 #include <cstddef>
 #include <cstdint>
 #include <new>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace dt3 {
@@ -147,5 +149,29 @@ struct PageAllocator {
 
 template <class T>
 using BigVector = std::vector<T, PageAllocator<T>>;
+
+// ... whose resize() leaves new elements uninitialized (default-initialized: trivial types
+// get no value), for arrays that are written whole right after, in parallel. Their pages are
+// then first touched by the threads that fill them; value-initialized, resize()'s memset had
+// faulted them all in on one thread first (1M points: the sort keys, the sort's second buffer
+// and the sorted points, 56 MB, took 11 ms of set-up that way).
+template <class T>
+struct FillAllocator : PageAllocator<T> {
+  FillAllocator() = default;
+  template <class U>
+  constexpr FillAllocator(const FillAllocator<U>&) noexcept {}
+  template <class U>
+  void construct(U* p) noexcept(std::is_nothrow_default_constructible_v<U>) {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <class U, class... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+  friend bool operator==(const FillAllocator&, const FillAllocator&) { return true; }
+};
+
+template <class T>
+using FillVector = std::vector<T, FillAllocator<T>>;
 
 }  // namespace dt3

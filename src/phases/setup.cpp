@@ -51,7 +51,7 @@ void sort_and_merge(DelaunayState& s, const double* xyz, std::size_t n, Triangul
   s.pred = Predicates(lo, hi);
   double scale[3];
   for (int k = 0; k < 3; ++k) scale[k] = hi[k] > lo[k] ? 2097151.0 / (hi[k] - lo[k]) : 0.0;
-  BigVector<KeyedIndex> keyed;
+  KeyedList keyed;
   reserve_huge(keyed, n);
   keyed.resize(n);
   parallel_for(s.rt, n, [&](std::size_t i) {
@@ -85,7 +85,7 @@ void sort_and_merge(DelaunayState& s, const double* xyz, std::size_t n, Triangul
   std::sort(s.merged.begin(), s.merged.end());
   tri.duplicates = n - s.orig.size();
   reserve_huge(s.pts, 3 * s.orig.size());
-  s.pts.resize(3 * s.orig.size());
+  s.pts.resize(3 * s.orig.size());  // (uninitialized: filled right below)
   parallel_for(s.rt, s.orig.size(), [&](std::size_t v) {
     for (int k = 0; k < 3; ++k) s.pts[3 * v + k] = xyz[3 * std::size_t{s.orig[v]} + k];
   });

@@ -35,7 +35,7 @@ struct FlipWorkDeleter {
 struct DelaunayState {
   Runtime rt;
   InsertionRule rule = InsertionRule::kCircumcenter;
-  BigVector<double> pts;          // 3 per vertex: distinct points in space-filling-curve order
+  FillVector<double> pts;          // 3 per vertex: distinct points in space-filling-curve order
   PackedIds orig;                 // per vertex: its input index
   // (input index, input index kept for it) of each merged duplicate, in input order; the
   // output builds tri.vertex_map from it, so that no per-input-point map lives beside the mesh
