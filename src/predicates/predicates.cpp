@@ -2,6 +2,7 @@
 // bounds, the slow-path entry points behind the inline filters, and the perturbation.
 #include "predicates/predicates.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -16,9 +17,23 @@ bool coordinate_in_range(double x) noexcept {
   return x == 0 || (m >= kMinMagnitude && m <= kMaxMagnitude);
 }
 
+// In blocks without an exit inside (so that the compiler can vectorize the test), and only
+// a failing block looked at element by element: at 1M points 4.7-5.5 ms with a branch per
+// coordinate, 3.1 ms so.
 std::size_t first_unsupported_coordinate(const double* xyz, std::size_t n) noexcept {
-  for (std::size_t i = 0; i < 3 * n; ++i)
-    if (!coordinate_in_range(xyz[i])) return i;
+  constexpr std::size_t kBlock = 512;
+  const std::size_t total = 3 * n;
+  for (std::size_t b = 0; b < total; b += kBlock) {
+    const std::size_t e = std::min(total, b + kBlock);
+    bool ok = true;
+    for (std::size_t i = b; i < e; ++i) {
+      const double m = std::fabs(xyz[i]);
+      ok &= (xyz[i] == 0) | ((m >= kMinMagnitude) & (m <= kMaxMagnitude));
+    }
+    if (!ok)
+      for (std::size_t i = b; i < e; ++i)
+        if (!coordinate_in_range(xyz[i])) return i;
+  }
   return SIZE_MAX;
 }
 
