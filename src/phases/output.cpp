@@ -74,14 +74,14 @@ struct Numbering {
 };
 
 #if defined(__GNUC__)
-#define DT3_FLATTEN __attribute__((always_inline)) inline
+#define DT3_ALWAYS_INLINE __attribute__((always_inline)) inline
 #else
-#define DT3_FLATTEN inline
+#define DT3_ALWAYS_INLINE inline
 #endif
 
 // Pass 2 over slots [lo, hi): each real tet's links become output neighbour numbers.
 template <bool kPopcnt>
-DT3_FLATTEN void renumber_links(TetMesh& mesh, const Numbering& num, std::size_t lo, std::size_t hi) {
+DT3_ALWAYS_INLINE void renumber_links(TetMesh& mesh, const Numbering& num, std::size_t lo, std::size_t hi) {
   for (std::size_t i = lo; i < hi; ++i) {
     const TetId t = static_cast<TetId>(i);
     if (!num.real(t)) continue;
@@ -153,9 +153,10 @@ void write_output(DelaunayState& s, Triangulation& tri) {
     before[w + 1] = before[w] + Numbering::bits_set<false>(bits[w]);
   const std::size_t m = before[words64];
   const Numbering num{bits.data(), before.data()};
-  // Pass 2: links become output neighbour numbers.
+  // Pass 2: links become output neighbour numbers (in chunks of 512 slots: parallel_for runs
+  // fewer than 2048 items on one thread).
   const bool popcnt = have_popcnt();
-  constexpr std::size_t kSlots = 4096;
+  constexpr std::size_t kSlots = 512;
   parallel_for(s.rt, (slots + kSlots - 1) / kSlots, [&](std::size_t c) {
     const std::size_t lo = c * kSlots, hi = std::min(slots, lo + kSlots);
     if (popcnt) renumber_links_popcnt(mesh, num, lo, hi);
