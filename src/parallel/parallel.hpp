@@ -57,6 +57,22 @@ void parallel_for(const Runtime& rt, std::size_t n, F&& f) {
   failure.rethrow();
 }
 
+// f(i) for i < n where each item is a block of work (a huge page to fault in, thousands of
+// elements): parallel from two items on. parallel_for() keeps loops of fewer than 2048 items
+// on one thread, which served blocks of 2 MiB badly: the page zeroing of the mesh's biggest
+// growth (95 pages at 1M points, a tenth of the run's samples) ran on one thread.
+template <class F>
+void parallel_blocks(const Runtime& rt, std::size_t n, F&& f) {
+  if (n < 2 || rt.threads <= 1) {
+    for (std::size_t i = 0; i < n; ++i) f(i);
+    return;
+  }
+  FirstException failure;
+#pragma omp parallel for schedule(dynamic, 1) num_threads(rt.threads)
+  for (std::size_t i = 0; i < n; ++i) failure.run([&] { f(i); });
+  failure.rethrow();
+}
+
 // Runs task(k) for k < tasks, each on its own thread (for work split into one part per
 // thread, e.g. spatial ranges).
 template <class F>

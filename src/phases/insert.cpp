@@ -55,7 +55,7 @@ TetId DelaunayState::grow(std::size_t k) {
     constexpr std::uintptr_t kChunk = std::uintptr_t{2} << 20;  // whole huge pages per task
     const auto a = reinterpret_cast<std::uintptr_t>(spare), e = a + TetMesh::kRecordBytes * k;
     const std::uintptr_t base = a & ~(kChunk - 1);
-    parallel_for(rt, (e - base + kChunk - 1) / kChunk, [&](std::size_t c) {
+    parallel_blocks(rt, (e - base + kChunk - 1) / kChunk, [&](std::size_t c) {
       const std::uintptr_t lo = std::max(a, base + c * kChunk), hi = std::min(e, base + (c + 1) * kChunk);
       populate_pages(reinterpret_cast<void*>(lo), hi - lo);
     });

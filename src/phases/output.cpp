@@ -112,7 +112,7 @@ const std::uint32_t* unpack_orig(DelaunayState& s, Triangulation& tri) {
   tri.vertex_map.resize(s.inputs);
   std::uint32_t* map = tri.vertex_map.data();
   const std::size_t nv = s.orig.size();
-  parallel_for(s.rt, (nv + 4095) / 4096, [&](std::size_t c) {
+  parallel_blocks(s.rt, (nv + 4095) / 4096, [&](std::size_t c) {
     for (std::size_t i = 4096 * c; i < std::min(nv, 4096 * c + 4096); ++i) map[i] = s.orig[i];
   });
   free_vector(s.orig);
@@ -122,7 +122,7 @@ const std::uint32_t* unpack_orig(DelaunayState& s, Triangulation& tri) {
 // Built last, over the lookup: every input point keeps itself but the merged ones.
 void write_vertex_map(DelaunayState& s, Triangulation& tri) {
   std::uint32_t* map = tri.vertex_map.data();
-  parallel_for(s.rt, (s.inputs + 4095) / 4096, [&](std::size_t c) {
+  parallel_blocks(s.rt, (s.inputs + 4095) / 4096, [&](std::size_t c) {
     for (std::size_t i = 4096 * c; i < std::min(s.inputs, 4096 * c + 4096); ++i)
       map[i] = static_cast<std::uint32_t>(i);
   });
@@ -153,11 +153,10 @@ void write_output(DelaunayState& s, Triangulation& tri) {
     before[w + 1] = before[w] + Numbering::bits_set<false>(bits[w]);
   const std::size_t m = before[words64];
   const Numbering num{bits.data(), before.data()};
-  // Pass 2: links become output neighbour numbers (in chunks of 512 slots: parallel_for runs
-  // fewer than 2048 items on one thread).
+  // Pass 2: links become output neighbour numbers.
   const bool popcnt = have_popcnt();
-  constexpr std::size_t kSlots = 512;
-  parallel_for(s.rt, (slots + kSlots - 1) / kSlots, [&](std::size_t c) {
+  constexpr std::size_t kSlots = 4096;
+  parallel_blocks(s.rt, (slots + kSlots - 1) / kSlots, [&](std::size_t c) {
     const std::size_t lo = c * kSlots, hi = std::min(slots, lo + kSlots);
     if (popcnt) renumber_links_popcnt(mesh, num, lo, hi);
     else renumber_links<false>(mesh, num, lo, hi);
