@@ -154,7 +154,7 @@ using BigVector = std::vector<T, PageAllocator<T>>;
 // get no value), for arrays that are written whole right after, in parallel. Their pages are
 // then first touched by the threads that fill them; value-initialized, resize()'s memset had
 // faulted them all in on one thread first (1M points: the sort keys, the sort's second buffer
-// and the sorted points, 56 MB, took 11 ms of set-up that way).
+// and the sorted points, 56 MB; set-up 0.083 -> 0.070 s without).
 template <class T>
 struct FillAllocator : PageAllocator<T> {
   FillAllocator() = default;

@@ -73,15 +73,10 @@ struct Numbering {
   }
 };
 
-#if defined(__GNUC__)
-#define DT3_ALWAYS_INLINE __attribute__((always_inline)) inline
-#else
-#define DT3_ALWAYS_INLINE inline
-#endif
-
 // Pass 2 over slots [lo, hi): each real tet's links become output neighbour numbers.
 template <bool kPopcnt>
-DT3_ALWAYS_INLINE void renumber_links(TetMesh& mesh, const Numbering& num, std::size_t lo, std::size_t hi) {
+[[gnu::always_inline]] inline void renumber_links(TetMesh& mesh, const Numbering& num, std::size_t lo,
+                                                  std::size_t hi) {
   for (std::size_t i = lo; i < hi; ++i) {
     const TetId t = static_cast<TetId>(i);
     if (!num.real(t)) continue;

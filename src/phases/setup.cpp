@@ -40,7 +40,8 @@ void validate(const double* xyz, std::size_t n) {
                 "input has " + std::to_string(n) + " points: at least 4 are needed for tetrahedra");
 }
 
-// Sorts by Hilbert index (order/hilbert.hpp), merges exact duplicates (the lowest input index is kept).
+// Sorts along the Hilbert curve (order/hilbert.hpp), merges exact duplicates (the lowest
+// input index is kept).
 void sort_and_merge(DelaunayState& s, const double* xyz, std::size_t n, Triangulation& tri) {
   double lo[3] = {xyz[0], xyz[1], xyz[2]}, hi[3] = {xyz[0], xyz[1], xyz[2]};
   for (std::size_t i = 0; i < n; ++i)
