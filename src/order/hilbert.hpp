@@ -133,19 +133,25 @@ inline std::uint64_t spread_bits3(std::uint64_t x) {
   return x;
 }
 
-// The Hilbert index (63 bits) of grid point (x, y, z), each below 2^21.
-inline std::uint64_t hilbert_index(std::uint32_t x, std::uint32_t y, std::uint32_t z) {
+// The Hilbert index of levels [stop, 21) of grid point (x, y, z) (each below 2^21), three
+// bits per level; 21 - stop must be odd (one level alone, then pairs).
+inline std::uint64_t hilbert_top(std::uint32_t x, std::uint32_t y, std::uint32_t z, int stop) {
   using namespace hilbert_detail;
   const unsigned oct = ((x >> 20) & 1) << 2 | ((y >> 20) & 1) << 1 | ((z >> 20) & 1);
   const unsigned e = kTable.step[static_cast<std::size_t>(kStart)][oct];
   std::uint64_t key = e & 7;
   unsigned state = e >> 3;
-  for (int b = kLevels - 3; b >= 0; b -= 2) {
+  for (int b = kLevels - 3; b >= stop; b -= 2) {
     const unsigned f = kPairTable.step[state][two_octants(x, y, z, b)];
     key = key << 6 | (f & 63);
     state = f >> 6;
   }
   return key;
+}
+
+// The Hilbert index (63 bits) of grid point (x, y, z), each below 2^21.
+inline std::uint64_t hilbert_index(std::uint32_t x, std::uint32_t y, std::uint32_t z) {
+  return hilbert_top(x, y, z, 0);
 }
 
 // The sort key of the insertion order: the Hilbert index of the top 11 levels (cells of
@@ -154,20 +160,10 @@ inline std::uint64_t hilbert_index(std::uint32_t x, std::uint32_t y, std::uint32
 // orientation tests than with the whole Hilbert index, set-up 5 ms shorter). Distinct grid
 // points get distinct keys.
 inline std::uint64_t curve_key(std::uint32_t x, std::uint32_t y, std::uint32_t z) {
-  using namespace hilbert_detail;
   constexpr int kLow = 10;
-  const unsigned oct = ((x >> 20) & 1) << 2 | ((y >> 20) & 1) << 1 | ((z >> 20) & 1);
-  const unsigned e = kTable.step[static_cast<std::size_t>(kStart)][oct];
-  std::uint64_t key = e & 7;
-  unsigned state = e >> 3;
-  for (int b = kLevels - 3; b >= kLow; b -= 2) {
-    const unsigned f = kPairTable.step[state][two_octants(x, y, z, b)];
-    key = key << 6 | (f & 63);
-    state = f >> 6;
-  }
   constexpr std::uint32_t kLowMask = (1u << kLow) - 1;
-  return key << (3 * kLow) | spread_bits3(x & kLowMask) << 2 | spread_bits3(y & kLowMask) << 1 |
-         spread_bits3(z & kLowMask);
+  return hilbert_top(x, y, z, kLow) << (3 * kLow) | spread_bits3(x & kLowMask) << 2 |
+         spread_bits3(y & kLowMask) << 1 | spread_bits3(z & kLowMask);
 }
 
 // Skilling's transform itself (axes to transpose, then the bits interleaved), 21 bits each:

@@ -45,9 +45,11 @@ class FirstException {
   std::exception_ptr first_;
 };
 
+namespace detail {
+// f(i) for i < n, on rt.threads threads from `min_items` items on (else on this one).
 template <class F>
-void parallel_for(const Runtime& rt, std::size_t n, F&& f) {
-  if (n < 2048 || rt.threads <= 1) {
+void run_items(const Runtime& rt, std::size_t n, std::size_t min_items, F&& f) {
+  if (n < min_items || rt.threads <= 1) {
     for (std::size_t i = 0; i < n; ++i) f(i);
     return;
   }
@@ -56,6 +58,13 @@ void parallel_for(const Runtime& rt, std::size_t n, F&& f) {
   for (std::size_t i = 0; i < n; ++i) failure.run([&] { f(i); });
   failure.rethrow();
 }
+}  // namespace detail
+
+// f(i) for i < n, for small items: fewer than 2048 run on this thread.
+template <class F>
+void parallel_for(const Runtime& rt, std::size_t n, F&& f) {
+  detail::run_items(rt, n, 2048, f);
+}
 
 // f(i) for i < n where each item is a block of work (a huge page to fault in, thousands of
 // elements): parallel from two items on. parallel_for() keeps loops of fewer than 2048 items
@@ -63,14 +72,7 @@ void parallel_for(const Runtime& rt, std::size_t n, F&& f) {
 // growth (95 pages at 1M points, a tenth of the run's samples) ran on one thread.
 template <class F>
 void parallel_blocks(const Runtime& rt, std::size_t n, F&& f) {
-  if (n < 2 || rt.threads <= 1) {
-    for (std::size_t i = 0; i < n; ++i) f(i);
-    return;
-  }
-  FirstException failure;
-#pragma omp parallel for schedule(dynamic, 1) num_threads(rt.threads)
-  for (std::size_t i = 0; i < n; ++i) failure.run([&] { f(i); });
-  failure.rethrow();
+  detail::run_items(rt, n, 2, f);
 }
 
 // Runs task(k) for k < tasks, each on its own thread (for work split into one part per

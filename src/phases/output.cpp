@@ -86,17 +86,17 @@ template <bool kPopcnt>
 }
 
 #if (defined(__x86_64__) || defined(__i386__)) && defined(__GNUC__) && !defined(__POPCNT__)
-__attribute__((target("popcnt"))) void renumber_links_popcnt(TetMesh& mesh, const Numbering& num,
-                                                              std::size_t lo, std::size_t hi) {
-  renumber_links<true>(mesh, num, lo, hi);
-}
+#define DT3_POPCNT_TARGET __attribute__((target("popcnt")))
 bool have_popcnt() { return __builtin_cpu_supports("popcnt"); }
 #else
-void renumber_links_popcnt(TetMesh& mesh, const Numbering& num, std::size_t lo, std::size_t hi) {
-  renumber_links<true>(mesh, num, lo, hi);
-}
+#define DT3_POPCNT_TARGET
 bool have_popcnt() { return true; }  // the target has it, or the builtin is the best count there
 #endif
+
+DT3_POPCNT_TARGET void renumber_links_popcnt(TetMesh& mesh, const Numbering& num, std::size_t lo,
+                                             std::size_t hi) {
+  renumber_links<true>(mesh, num, lo, hi);
+}
 
 // The input index of each vertex (orig unpacked), in tri.vertex_map's storage: its pages are
 // faulted in here once and serve twice, as the lookup of pass 3 and then as the map (fresh

@@ -1,11 +1,12 @@
 // setup.cpp - set-up phase: validate, sort along a space-filling curve, merge duplicates,
 // build the first tetrahedron with its four ghosts, assign the batches, locate the first one.
 //
-// Invariants established: pts holds distinct points in Hilbert order; vertex ids index pts;
-// the mesh is one positive tet plus four ghosts; every vertex has its level and pending holds
-// the first batch's (batches.hpp), each with loc = the tet that holds it (inside the tet, or
-// strictly beyond a ghost's hull facet) and nonstrict = 1 when it lies on the tet's boundary
-// (a 1-4 split there would make a flat tet); the other vertices have loc 0 (not inserted).
+// Invariants established: pts holds distinct points in curve order (order/hilbert.hpp);
+// vertex ids index pts; the mesh is one positive tet plus four ghosts; every vertex has its
+// level and pending holds the first batch's (batches.hpp), each with loc = the tet that holds
+// it (inside the tet, or strictly beyond a ghost's hull facet) and nonstrict = 1 when it lies
+// on the tet's boundary (a 1-4 split there would make a flat tet); the other vertices have
+// loc 0 (not inserted).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
