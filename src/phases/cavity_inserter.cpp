@@ -58,6 +58,8 @@ SlotBlock take_slots(DelaunayState& s, std::size_t need, std::vector<TetId>& giv
 
 SlotBlock topped_up(DelaunayState& s, const SlotBlock& left, std::size_t need, std::vector<TetId>& list) {
   list.clear();
+  list.reserve((left.n_given > left.lo ? std::min(left.hi, left.n_given) - left.lo : 0) +
+               (need > left.size() ? need - left.size() : 0));
   for (std::size_t j = left.lo; j < std::min(left.hi, left.n_given); ++j) list.push_back(left.given[j]);
   if (need > left.size()) {
     std::vector<TetId> given;

@@ -17,7 +17,10 @@ constexpr TetId kNoStart = 0xFFFFFFFEu;  // a point's start during a pass: no ow
 static_assert(kNoStart > kMaxTets && kNoStart != kInserted);
 constexpr VertexId kInCavity = 0xFFFFFFFDu;  // vertex 0 of a tet in the cavity being built
 static_assert(kInCavity > kMaxVertices && kInCavity != kDeadVertex && kInCavity != kGhostVertex);
-constexpr std::size_t kMargin = 4096;
+// Slots given to a run or a slab beyond its points' share at the batch's rate. Those not used
+// stay dead but faulted in; a run that runs short leaves its last points to the next pass.
+// 4096 -> 1024: 1M uniform peak 249.54 -> 249.22 MB, the slab and serial counts within 0.1%.
+constexpr std::size_t kMargin = 1024;
 
 // A thread's share of the vertices (the infinite vertex is in every share): a run of ids.
 struct Range {
@@ -85,6 +88,7 @@ class alignas(64) CavityInserter {
 
   // Slots not used: dead, for the serial pass and later batches.
   void release(std::vector<TetId>& out) const {
+    out.reserve(out.size() + free_.size() + (slots_.hi - next_));  // one allocation, not a chain
     release_freed(out);
     for (std::size_t j = next_; j < slots_.hi; ++j) out.push_back(slots_.at(j));
   }
