@@ -19,7 +19,8 @@ constexpr VertexId kInCavity = 0xFFFFFFFDu;  // vertex 0 of a tet in the cavity 
 static_assert(kInCavity > kMaxVertices && kInCavity != kDeadVertex && kInCavity != kGhostVertex);
 // Slots given to a run or a slab beyond its points' share at the batch's rate. Those not used
 // stay dead but faulted in; a run that runs short leaves its last points to the next pass.
-// 4096 -> 1024: 1M uniform peak 249.54 -> 249.22 MB, the slab and serial counts within 0.1%.
+// 4096 -> 1024: 1M uniform peak 249.54 -> 249.22 MB; the slab pass's counts within 0.1%, the
+// serial pass's within 3% (uniform 4583 -> 4571, Gaussian 6940 -> 6988, sphere 2070 -> 2012).
 constexpr std::size_t kMargin = 1024;
 
 // A thread's share of the vertices (the infinite vertex is in every share): a run of ids.
