@@ -88,6 +88,13 @@ void grow_to(std::vector<T, A>& v, std::size_t n, const T& value) {
   v.resize(n, value);
 }
 
+// Room for `extra` more elements: one allocation where push_back would double its way there,
+// and still by half at least, so that repeated calls stay amortized.
+template <class T, class A>
+void reserve_more(std::vector<T, A>& v, std::size_t extra) {
+  if (v.size() + extra > v.capacity()) v.reserve(std::max(v.size() + extra, v.capacity() + v.capacity() / 2));
+}
+
 // Where a PageAllocator maps its arrays itself. Under AddressSanitizer every array goes
 // through operator new instead, so that overflows are still caught.
 #if defined(__SANITIZE_ADDRESS__)

@@ -89,7 +89,7 @@ class alignas(64) CavityInserter {
 
   // Slots not used: dead, for the serial pass and later batches.
   void release(std::vector<TetId>& out) const {
-    out.reserve(out.size() + free_.size() + (slots_.hi - next_));  // one allocation, not a chain
+    reserve_more(out, free_.size() + (slots_.hi - next_));
     release_freed(out);
     for (std::size_t j = next_; j < slots_.hi; ++j) out.push_back(slots_.at(j));
   }

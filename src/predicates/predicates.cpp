@@ -12,10 +12,15 @@
 
 namespace dt3 {
 
-bool coordinate_in_range(double x) noexcept {
+namespace {
+// Without short-circuits, so that a loop over it has no exit inside and vectorizes.
+inline bool in_range(double x) noexcept {
   const double m = std::fabs(x);  // NaN fails every comparison below
-  return x == 0 || (m >= kMinMagnitude && m <= kMaxMagnitude);
+  return (x == 0) | ((m >= kMinMagnitude) & (m <= kMaxMagnitude));
 }
+}  // namespace
+
+bool coordinate_in_range(double x) noexcept { return in_range(x); }
 
 // In blocks without an exit inside (so that the compiler can vectorize the test), and only
 // a failing block looked at element by element: at 1M points 4.7-5.5 ms with a branch per
@@ -26,13 +31,10 @@ std::size_t first_unsupported_coordinate(const double* xyz, std::size_t n) noexc
   for (std::size_t b = 0; b < total; b += kBlock) {
     const std::size_t e = std::min(total, b + kBlock);
     bool ok = true;
-    for (std::size_t i = b; i < e; ++i) {
-      const double m = std::fabs(xyz[i]);
-      ok &= (xyz[i] == 0) | ((m >= kMinMagnitude) & (m <= kMaxMagnitude));
-    }
+    for (std::size_t i = b; i < e; ++i) ok &= in_range(xyz[i]);
     if (!ok)
       for (std::size_t i = b; i < e; ++i)
-        if (!coordinate_in_range(xyz[i])) return i;
+        if (!in_range(xyz[i])) return i;
   }
   return SIZE_MAX;
 }
