@@ -2,6 +2,7 @@
 // batches of growing size, so that no round pays for points it cannot insert yet.
 #pragma once
 
+#include <atomic>
 #include <optional>
 
 #include "phases/state.hpp"
@@ -26,7 +27,8 @@ bool activate_next_level(DelaunayState& s, bool locate_points = true);
 // last insertion as a rule; a start serves only a run's first point and a point whose walk
 // from there failed). At 1M points that is 0.25 MB instead of 7.5 (loc and pending), or 1 MB
 // (a list of the inserted vertices with a tet each), at the moment the mesh grows to its
-// full size.
+// full size. The batch's passes keep what they leave here too: the bits of the points they
+// put in and, as a group's start, a tet near where a run stopped the group's points.
 class LastBatch {
  public:
   static constexpr std::size_t kGroup = 64;
@@ -37,7 +39,18 @@ class LastBatch {
   // After the last add_inserted(): the groups' starts and counts.
   void finish();
 
-  bool inserted(VertexId v) const { return bits_[v / kGroup] >> (v % kGroup) & 1; }
+  bool inserted(VertexId v) const { return word(v / kGroup) >> (v % kGroup) & 1; }
+  // The batch's passes mark what they put in here (from several threads at once: the words
+  // at the runs' borders and all of them in the slab pass are shared, so every access in a
+  // pass is atomic; relaxed, as each thread reads back only its own vertices' bits). size()
+  // still counts the vertices of the activation.
+  void put_in(VertexId v) {
+    std::atomic_ref<std::uint64_t>(bits_[v / kGroup]).fetch_or(std::uint64_t{1} << (v % kGroup), std::memory_order_relaxed);
+  }
+  // Bit v % 64 of word g = v / 64: v is in (and so are the bits past the last vertex).
+  std::uint64_t word(std::size_t g) const {
+    return std::atomic_ref<std::uint64_t>(const_cast<std::uint64_t&>(bits_[g])).load(std::memory_order_relaxed);
+  }
   std::size_t vertices() const { return vertices_; }
   std::size_t size() const { return vertices_ - inserted_; }  // the vertices not inserted
   // The k-th (from 0) vertex not inserted; k < size().

@@ -23,7 +23,9 @@
 #include "phases/cavity_parallel.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <limits>
+#include <optional>
 #include <utility>
 
 #include "phases/cavity_inserter.hpp"
@@ -35,52 +37,125 @@ namespace {
 using cavity::CavityInserter, cavity::Range, cavity::Slab, cavity::SlotBlock, cavity::take_slots, cavity::topped_up;
 using cavity::kMargin, cavity::kNoStart, cavity::kNoTet;
 
-// The points a pass left, in id order, each with a start: a tet near it (its run's last
-// insertion when it was stopped) or kNoStart; kInserted once a later pass puts it in.
-struct Stopped {
-  BigVector<VertexId> v;
-  BigVector<TetId> start;
-  std::size_t size() const { return v.size(); }
-  bool empty() const { return v.empty(); }
-  void add(VertexId x, TetId t) { v.push_back(x), start.push_back(t); }
-  // Room for n points in mappings of their own that stay below huge-page size (untouched
-  // pages cost nothing): the lists then never grow by copying and never sit in malloc's heap,
-  // where the steps of their growth left holes. They are alive at the peak, the end of the
-  // last batch: 1M Gaussian points, with the single allocations of release() and topped_up(),
-  // 251.11-251.16 -> 250.36-250.55 MB (3 runs each), the worker thread's malloc arena
-  // 232 -> 24 kB resident.
-  void reserve(std::size_t n) {
-    constexpr std::size_t kMost = (kHugeMin - 4096) / sizeof(VertexId);
-    const std::size_t k = std::clamp(n, kMapMin / sizeof(VertexId), kMost);
-    v.reserve(k), start.reserve(k);
-  }
-  // Drops the points put in, marking them in loc (unless the last batch freed it).
-  void keep_left(BigVector<TetId>& loc) {
-    std::size_t k = 0;
-    for (std::size_t j = 0; j < v.size(); ++j) {
-      if (start[j] != kInserted) v[k] = v[j], start[k++] = start[j];
-      else if (!loc.empty()) loc[v[j]] = kInserted;
+// The points a pass left, in id order, each with a start (a tet near it, or kNoStart),
+// held without a list of them: a list of the points with a start each was 8 bytes a point
+// alive at the peak (1M Gaussian points: 68K points, 0.55 MB). Every batch but the last:
+// the batch's pending list, with the start in loc (kInserted once a pass puts the point in).
+// The last batch, which keeps no list or location per point (batches.hpp): the LastBatch's
+// bits, and its groups' starts, which a run sets to its hint when it stops a point of a
+// group that begins in its range (87% of the points stopped have the same start as the one
+// before, and a start is only where a walk begins).
+class LeftPoints {
+ public:
+  LeftPoints(DelaunayState& s, LastBatch* last) : s_(s), last_(last) {}
+  std::size_t size() const { return n_; }
+  bool empty() const { return n_ == 0; }
+  void add_count(std::size_t n) { n_ += n; }
+  void sub_count(std::size_t n) { n_ -= n; }
+
+  // Calls f(v) in id order for the batch's points that are left, and maybe some already in
+  // (the pending list: all of them); is_left() tells which, for a thread's own points.
+  template <class F>
+  void candidates(F&& f) const {
+    if (!last_) {
+      for (VertexId v : s_.pending) f(v);
+      return;
     }
-    v.resize(k), start.resize(k);
+    for (std::size_t g = 0; g < last_->groups(); ++g)
+      for (std::uint64_t x = ~last_->word(g); x != 0; x &= x - 1)
+        f(static_cast<VertexId>(g * LastBatch::kGroup + std::countr_zero(x)));
+  }
+  bool is_left(VertexId v) const { return last_ ? !last_->inserted(v) : s_.loc[v] != kInserted; }
+  void put_in(VertexId v) {
+    if (last_) last_->put_in(v);
+    else s_.loc[v] = kInserted;
+  }
+  TetId start(VertexId v) const { return last_ ? last_->start_of(v) : s_.loc[v]; }
+  // In the first pass: v was stopped, t is its run's hint; groups beginning at `lo` or later
+  // are the run's (the one it enters with is the run before's).
+  void stop(VertexId v, TetId t, VertexId lo) {
+    if (!last_) s_.loc[v] = t;
+    else if (v / LastBatch::kGroup * LastBatch::kGroup >= lo) last_->group_start(v / LastBatch::kGroup) = t;
+  }
+
+  // For the slab pass, before any thread writes: thread k checks its own point v's start.
+  // The last batch notes, per group, the slab that owns the group's start (at most one does;
+  // only that one writes it).
+  template <class Inserter>
+  void check_start(VertexId v, const Inserter& in, std::uint16_t k) {
+    if (!last_) s_.loc[v] = in.owned_start(s_.loc[v]);
+    else if (in.owned_start(last_->start_of(v)) != kNoStart) owner_[v / LastBatch::kGroup] = k;
+  }
+  void reset_owners() {
+    if (last_) owner_.assign(last_->groups(), kNoOwner);
+  }
+  // After the checks: the start for slab k's point v, owned by k, or kNoTet.
+  TetId slab_start(VertexId v, std::uint16_t k) const {
+    if (!last_) return s_.loc[v] == kNoStart ? kNoTet : s_.loc[v];
+    return owner_[v / LastBatch::kGroup] == k ? last_->start_of(v) : kNoTet;
+  }
+
+  // The points left to insert_remaining(): in pending, each with its start in loc (created
+  // again if the last batch freed it).
+  void hand_over() {
+    if (!last_) {
+      std::size_t k = 0;
+      for (VertexId v : s_.pending)
+        if (s_.loc[v] != kInserted) s_.pending[k++] = v;
+      if (k == 0) BigVector<VertexId>().swap(s_.pending);
+      else s_.pending.resize(k);
+      return;
+    }
+    BigVector<VertexId> list;
+    list.reserve(n_);
+    candidates([&](VertexId v) { list.push_back(v); });
+    if (!list.empty() && s_.loc.empty()) s_.loc.assign(s_.vertices(), kInserted);
+    for (VertexId v : list) s_.loc[v] = start(v);
+    s_.pending.swap(list);
+  }
+
+ private:
+  static constexpr std::uint16_t kNoOwner = 0xFFFF;
+  DelaunayState& s_;
+  LastBatch* last_;
+  std::size_t n_ = 0;
+  std::vector<std::uint16_t> owner_;  // per group of the last batch, in the slab pass
+};
+
+// The slabs' unused blocks, for the serial pass to take in turn (listing them, then taking
+// a copy of the list, was 0.2 MB of the peak of 1M Gaussian points: 31K slots, most of them
+// for the serial pass's 3.8K points); `lists` holds their listed parts.
+struct SpareSlots {
+  std::vector<std::vector<TetId>> lists;
+  std::vector<SlotBlock> blocks;
+  std::size_t next = 0;
+  // Lists the blocks not taken, as dead slots for later.
+  void release_rest(std::vector<TetId>& out) {
+    for (; next < blocks.size(); ++next) {
+      reserve_more(out, blocks[next].size());
+      for (std::size_t j = blocks[next].lo; j < blocks[next].hi; ++j) out.push_back(blocks[next].at(j));
+    }
   }
 };
 
 // The second pass: the points a run's border stopped lie along that border. Slabs across
 // it (cut at quantiles of the points' coordinate along their widest axis) insert most of them
-// in parallel; only those near where a slab border crosses a run border are left in rest.
+// in parallel; only those near where a slab border crosses a run border are left.
 // Slab k's slots are what run k left of its block (the slots of its stopped points, roughly),
 // so they need no list (a list of them and its copy for the slabs were 3 MB of the peak at
 // 1M points), topped up where the run used more per point than the batch's rate (without,
 // a sphere shell's serial pass took 5742 points instead of 2039). A slab that runs short
 // leaves its last points to the serial pass.
-void slab_pass(DelaunayState& s, const std::vector<CavityInserter<Range>>& runs, Stopped& rest,
-               CavityBatchStats& out) {
+void slab_pass(DelaunayState& s, const std::vector<CavityInserter<Range>>& runs, LeftPoints& left,
+               SpareSlots& spare, CavityBatchStats& out) {
   const int parts = static_cast<int>(runs.size());
-  const std::size_t m = rest.size();
+  const std::size_t m = left.size();
   double lo[3], hi[3];
-  for (int a = 0; a < 3; ++a) lo[a] = hi[a] = s.point(rest.v[0])[a];
-  for (VertexId v : rest.v)
+  for (int a = 0; a < 3; ++a) lo[a] = std::numeric_limits<double>::infinity(), hi[a] = -lo[a];
+  left.candidates([&](VertexId v) {
+    if (!left.is_left(v)) return;
     for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], s.point(v)[a]), hi[a] = std::max(hi[a], s.point(v)[a]);
+  });
   int axis = 0;
   for (int a = 1; a < 3; ++a)
     if (hi[a] - lo[a] > hi[axis] - lo[axis]) axis = a;
@@ -89,19 +164,27 @@ void slab_pass(DelaunayState& s, const std::vector<CavityInserter<Range>>& runs,
   std::vector<double> cut(parts + 1);
   {
     const std::size_t samples = std::min<std::size_t>(m, 4096);
-    std::vector<double> x(samples);
-    for (std::size_t i = 0; i < samples; ++i) x[i] = s.point(rest.v[i * m / samples])[axis];
+    std::vector<double> x;
+    x.reserve(samples);
+    std::size_t j = 0;
+    left.candidates([&](VertexId v) {
+      if (!left.is_left(v)) return;
+      if (x.size() < samples && j == x.size() * m / samples) x.push_back(s.point(v)[axis]);
+      ++j;
+    });
     cut[0] = -std::numeric_limits<double>::infinity(), cut[parts] = std::numeric_limits<double>::infinity();
     for (int k = 1; k < parts; ++k) {
       std::nth_element(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(samples * k / parts), x.end());
       cut[k] = x[samples * k / parts];
     }
   }
-  auto slab_of = [&](std::size_t j) {
-    return static_cast<int>(std::upper_bound(cut.begin() + 1, cut.end() - 1, s.point(rest.v[j])[axis]) - cut.begin() - 1);
+  auto slab_of = [&](VertexId v) {
+    return static_cast<int>(std::upper_bound(cut.begin() + 1, cut.end() - 1, s.point(v)[axis]) - cut.begin() - 1);
   };
   std::vector<std::size_t> count(parts, 0);
-  for (std::size_t j = 0; j < m; ++j) ++count[slab_of(j)];
+  left.candidates([&](VertexId v) {
+    if (left.is_left(v)) ++count[slab_of(v)];
+  });
   std::vector<CavityInserter<Slab>> ins;
   std::vector<std::vector<TetId>> lists(parts);
   ins.reserve(parts);
@@ -110,48 +193,72 @@ void slab_pass(DelaunayState& s, const std::vector<CavityInserter<Range>>& runs,
     const auto need = static_cast<std::size_t>(s.cavity_rate * double(count[k])) + kMargin;
     ins.emplace_back(s, Slab{s.pts.data(), axis, cut[k], cut[k + 1]}, topped_up(s, runs[k].unused_block(), need, lists[k]));
   }
-  // The start tets are checked before any thread writes, as in the first pass.
-  // Each slab's thread goes through all the points for its own.
+  // The start tets are checked before any thread writes, as in the first pass. Each slab's
+  // thread goes through all the points for its own (the slab first: whether another slab's
+  // point is left is that slab's to read and write).
+  left.reset_owners();
   parallel_tasks(s.rt, parts, [&](int k) {
-    for (std::size_t j = 0; j < m; ++j)
-      if (slab_of(j) == k) rest.start[j] = ins[k].owned_start(rest.start[j]);
+    left.candidates([&](VertexId v) {
+      if (slab_of(v) == k && left.is_left(v)) left.check_start(v, ins[k], static_cast<std::uint16_t>(k));
+    });
   });
+  std::vector<std::size_t> done(parts, 0);
   parallel_tasks(s.rt, parts, [&](int k) {
-    for (std::size_t j = 0; j < m; ++j) {
-      if (slab_of(j) != k) continue;
-      TetId& t = rest.start[j];
-      if (ins[k].insert(rest.v[j], t == kNoStart ? kNoTet : t)) t = kInserted;
-    }
+    left.candidates([&](VertexId v) {
+      if (slab_of(v) != k || !left.is_left(v)) return;
+      if (ins[k].insert(v, left.slab_start(v, static_cast<std::uint16_t>(k)))) left.put_in(v), ++done[k];
+    });
   });
-  for (const auto& in : ins) in.release(s.free_slots), out.sorted += in.sorted;
-  rest.keep_left(s.loc);
+  for (const auto& in : ins) {
+    in.release_freed(s.free_slots);
+    spare.blocks.push_back(in.unused_block());
+    out.sorted += in.sorted;
+  }
+  spare.lists = std::move(lists);  // the blocks' listed parts stay where they are
+  for (std::size_t d : done) left.sub_count(d);
 }
 
-// The last pass: the points left go in one by one, one range holding everything, from the
-// last insertion of their own run (walks never leave the range now, so only slots can end
-// it). With one run these are the points its slots did not cover: insert_remaining() would
-// take them too, but its per-tet marks cost 4 bytes per tet (sphere shell, 1M points,
-// 1 thread: 508 points, peak 339 -> 286 MB). Slots at the batch's rate and a small margin,
-// again for the points a round's slots did not cover: slots taken and not used stay dead,
-// faulted in (7 per point and a margin of 4096 came to about 5,000 more than 1M uniform
-// points' serial pass used).
-void serial_pass(DelaunayState& s, TetId hint, Stopped& rest, CavityBatchStats& out) {
+// The last pass: the points left go in one by one, one range holding everything, from their
+// starts (walks never leave the range now, so only slots can end it). With one run these are
+// the points its slots did not cover: insert_remaining() would take them too, but its
+// per-tet marks cost 4 bytes per tet (sphere shell, 1M points, 1 thread: 508 points, peak
+// 339 -> 286 MB). The slots: the slabs' unused blocks in turn, then, for the points they did
+// not cover, slots at the batch's rate and a small margin, a round at a time. Slots taken
+// and not used stay dead, faulted in (7 per point and a margin of 4096 came to about 5,000
+// more than 1M uniform points' serial pass used).
+void serial_pass(DelaunayState& s, TetId hint, LeftPoints& left, SpareSlots& spare, CavityBatchStats& out) {
   constexpr std::size_t kSerialMargin = 256;
-  for (std::size_t before = rest.size() + 1; !rest.empty() && rest.size() < before;) {
-    before = rest.size();
-    std::vector<TetId> given;
-    const auto need = static_cast<std::size_t>(s.cavity_rate * double(rest.size())) + kSerialMargin;
-    CavityInserter<Range> all(s, Range{0, 0xFFFFFFF0u}, take_slots(s, need, given));
-    for (std::size_t i = 0; i < rest.size(); ++i) {
-      const TetId t = rest.start[i];
+  std::vector<TetId> given;
+  for (std::size_t before = left.size() + 1; !left.empty() && left.size() < before;) {
+    before = left.size();
+    std::size_t done = 0;
+    bool fresh = false;  // whether this round took slots beyond the slabs' blocks
+    auto next_slots = [&] {
+      if (spare.next < spare.blocks.size()) return spare.blocks[spare.next++];
+      fresh = true;
+      const auto need = static_cast<std::size_t>(s.cavity_rate * double(left.size() - done)) + kSerialMargin;
+      return take_slots(s, need, given);
+    };
+    std::optional<CavityInserter<Range>> all(std::in_place, s, Range{0, 0xFFFFFFF0u}, next_slots());
+    left.candidates([&](VertexId v) {
+      if (!left.is_left(v)) return;
+      const TetId t = left.start(v);
       const TetId st = t < s.mesh.size() && !s.mesh.is_dead(t) ? t : kNoTet;
-      if (all.hint == kNoTet && st == kNoTet) all.hint = hint;
-      if (all.insert(rest.v[i], st)) rest.start[i] = kInserted;
-    }
-    all.release(s.free_slots);
-    out.sorted += all.sorted;
-    if (all.hint != kNoTet) hint = all.hint;
-    rest.keep_left(s.loc);
+      if (all->hint == kNoTet && st == kNoTet) all->hint = hint;
+      while (!all->insert(v, st)) {  // out of slots: the next block, or the next round
+        if (fresh) return;
+        const TetId h = all->hint;
+        all->release(s.free_slots);
+        out.sorted += all->sorted;
+        all.emplace(s, Range{0, 0xFFFFFFF0u}, next_slots());
+        all->hint = h;
+      }
+      left.put_in(v), ++done;
+    });
+    all->release(s.free_slots);
+    out.sorted += all->sorted;
+    if (all->hint != kNoTet) hint = all->hint;
+    left.sub_count(done);
   }
 }
 
@@ -240,43 +347,36 @@ CavityBatchStats insert_batch_by_cavity(DelaunayState& s, LastBatch* last) {
     ins.emplace_back(s, r, part);
   }
   // Each point starts from its start tet, kept only if its run owns it (owned_start); the
-  // points a run stops are kept, in id order, with a tet near them for the second pass.
+  // points a run stops are left, with a tet near them for the second pass.
   points.check_starts(ins, b);
-  std::vector<Stopped> stopped(parts);
-  stopped[0].reserve(np);  // the others are appended to it
-  for (int k = 1; k < parts; ++k) stopped[k].reserve(b[k + 1] - b[k]);
+  LeftPoints left(s, last);
+  std::vector<std::size_t> stopped(parts, 0);
   parallel_tasks(s.rt, parts, [&](int k) {
+    const VertexId lo = ins[k].range().lo;
     points.visit(k, ins[k], b, [&](VertexId v, TetId t) {
       if (ins[k].insert(v, t == kNoStart ? kNoTet : t)) {
-        if (!last) s.loc[v] = kInserted;
+        left.put_in(v);
       } else {
-        stopped[k].add(v, ins[k].hint == kNoTet ? kNoStart : ins[k].hint);
+        left.stop(v, ins[k].hint == kNoTet ? kNoStart : ins[k].hint, lo);
+        ++stopped[k];
       }
     });
   });
-  Stopped rest = std::move(stopped[0]);
-  for (int k = 1; k < parts; ++k) {
-    rest.v.insert(rest.v.end(), stopped[k].v.begin(), stopped[k].v.end());
-    rest.start.insert(rest.start.end(), stopped[k].start.begin(), stopped[k].start.end());
-    stopped[k] = Stopped();
-  }
-  // Freed now: the mesh is at its largest from here on.
-  BigVector<VertexId>().swap(s.pending);
+  for (std::size_t n : stopped) left.add_count(n);
   CavityBatchStats out;
   for (const auto& in : ins) out.sorted += in.sorted;
-  if (parts > 1 && rest.size() >= 64 * std::size_t(parts)) {
-    out.slab = rest.size();
-    slab_pass(s, ins, rest, out);  // it releases the runs' slots
+  SpareSlots spare;
+  if (parts > 1 && left.size() >= 64 * std::size_t(parts)) {
+    out.slab = left.size();
+    slab_pass(s, ins, left, spare, out);  // it takes over the runs' slots
   } else {
     for (const auto& in : ins) in.release(s.free_slots);
   }
-  out.serial = rest.size();
-  if (!rest.empty()) serial_pass(s, ins[0].hint, rest, out);
-  // What is left goes to insert_remaining() with its start in loc (recreated if the last
-  // batch freed it).
-  if (!rest.empty() && s.loc.empty()) s.loc.assign(s.vertices(), kInserted);
-  for (std::size_t i = 0; i < rest.size(); ++i) s.loc[rest.v[i]] = rest.start[i];
-  s.pending.swap(rest.v);
+  out.serial = left.size();
+  if (!left.empty()) serial_pass(s, ins[0].hint, left, spare, out);
+  spare.release_rest(s.free_slots);
+  // What is left goes to insert_remaining() with its start in loc.
+  left.hand_over();
   insert_remaining(s);  // whatever the slots did not cover (none, in practice)
   // The net tets per point of this batch, for the next one's slots, with a little over: the
   // rate changes little from batch to batch (measured at 1M points, the three parallel
