@@ -366,7 +366,7 @@ CavityBatchStats insert_batch_by_cavity(DelaunayState& s, LastBatch* last) {
   CavityBatchStats out;
   for (const auto& in : ins) out.sorted += in.sorted;
   SpareSlots spare;
-  if (parts > 1 && left.size() >= 64 * std::size_t(parts)) {
+  if (parts > 1 && parts < 0xFFFF && left.size() >= 64 * std::size_t(parts)) {  // (slab ids are 16 bits)
     out.slab = left.size();
     slab_pass(s, ins, left, spare, out);  // it takes over the runs' slots
   } else {
