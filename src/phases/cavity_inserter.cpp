@@ -64,7 +64,7 @@ SlotBlock topped_up(DelaunayState& s, const SlotBlock& left, std::size_t need, s
   if (need > left.size()) {
     std::vector<TetId> given;
     const SlotBlock extra = take_slots(s, need - left.size(), given);
-    for (std::size_t j = extra.lo; j < extra.hi; ++j) list.push_back(extra.at(j));
+    extra.list_into(list);
   }
   const std::size_t fresh_lo = std::max(left.lo, left.n_given);
   const std::size_t n_fresh = left.hi > fresh_lo ? left.hi - fresh_lo : 0;

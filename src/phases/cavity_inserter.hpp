@@ -53,6 +53,10 @@ struct SlotBlock {
   TetId at(std::size_t j) const {
     return j < n_given ? given[j] : fresh + static_cast<TetId>(j - n_given);
   }
+  // Appends the slots to out (which must not hold `given`).
+  void list_into(std::vector<TetId>& out) const {
+    for (std::size_t j = lo; j < hi; ++j) out.push_back(at(j));
+  }
 };
 
 // The slot sequence for `need` new tets, cut into parts: first the dead slots on the free
@@ -91,7 +95,7 @@ class alignas(64) CavityInserter {
   void release(std::vector<TetId>& out) const {
     reserve_more(out, free_.size() + (slots_.hi - next_));
     release_freed(out);
-    for (std::size_t j = next_; j < slots_.hi; ++j) out.push_back(slots_.at(j));
+    unused_block().list_into(out);
   }
   // ... in two parts, for a later pass that takes the block's rest as its own slots (so the
   // rest is never listed): the slots its cavities freed, and the block from the first unused.

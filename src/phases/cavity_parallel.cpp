@@ -133,7 +133,7 @@ struct SpareSlots {
   void release_rest(std::vector<TetId>& out) {
     for (; next < blocks.size(); ++next) {
       reserve_more(out, blocks[next].size());
-      for (std::size_t j = blocks[next].lo; j < blocks[next].hi; ++j) out.push_back(blocks[next].at(j));
+      blocks[next].list_into(out);
     }
   }
 };
