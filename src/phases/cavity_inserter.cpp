@@ -57,10 +57,11 @@ SlotBlock take_slots(DelaunayState& s, std::size_t need, std::vector<TetId>& giv
 }
 
 SlotBlock topped_up(DelaunayState& s, const SlotBlock& left, std::size_t need, std::vector<TetId>& list) {
+  SlotBlock listed = left;  // its listed part
+  listed.hi = std::max(left.lo, std::min(left.hi, left.n_given));
   list.clear();
-  list.reserve((left.n_given > left.lo ? std::min(left.hi, left.n_given) - left.lo : 0) +
-               (need > left.size() ? need - left.size() : 0));
-  for (std::size_t j = left.lo; j < std::min(left.hi, left.n_given); ++j) list.push_back(left.given[j]);
+  list.reserve(listed.size() + (need > left.size() ? need - left.size() : 0));
+  listed.list_into(list);
   if (need > left.size()) {
     std::vector<TetId> given;
     const SlotBlock extra = take_slots(s, need - left.size(), given);
