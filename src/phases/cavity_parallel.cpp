@@ -7,8 +7,8 @@
 // every single insertion.
 //
 // Ranges are those of the local flipper (flip_local.cpp): the batch's points are in curve
-// order, cut into one run per thread, and thread k owns a tet when all its vertices lie in
-// [lo_k, hi_k) (the infinite vertex counts as in every range). A thread inserts a point only
+// order, cut into one run per thread (run_shares), and thread k owns a tet when all its
+// vertices lie in [lo_k, hi_k) (the infinite vertex counts as in every range). A thread inserts a point only
 // if every tet in conflict with it is owned; it reads only owned tets and tets that share a
 // facet with one (at least three vertices in its range; and, for a ghost tet whose hull
 // plane holds the point, the real tet behind it, which has two), and it writes only owned
@@ -24,6 +24,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <chrono>
 #include <limits>
 #include <optional>
 #include <utility>
@@ -36,6 +37,32 @@ namespace {
 
 using cavity::CavityInserter, cavity::Range, cavity::Slab, cavity::SlotBlock, cavity::take_slots, cavity::topped_up;
 using cavity::kMargin, cavity::kNoStart, cavity::kNoTet;
+
+// Where the runs' shares of a batch end, as fractions (parts + 1 of them, from 0 to 1), in
+// proportion to each thread's speed in an earlier batch (its run's seconds per point there),
+// equal until a batch had kPacedRun points or more in every run. Points cost about the same
+// on either side of a border, but this machine's two cores did not run at one speed: at 1M
+// uniform points one thread took 2.20-2.25 us a point in every batch of a run and the other
+// 2.65-2.82 (which of them was the slower changed from run to run), so with equal shares one
+// core idled for up to a quarter of the batch. The pace of a small batch is noisy (a sphere
+// shell's first batch, 6.8K points a run: 1.9 and 4.1 us), and a region's points do not all
+// cost the same (its second batch: 2.3 and 4.0 us, its third 2.0 and 2.6), so a share is
+// never under 3/4 of the largest. The slab pass cuts its slabs by the same shares.
+constexpr std::size_t kPacedRun = 32768;
+std::vector<double> run_shares(const DelaunayState& s, int parts) {
+  std::vector<double> w(parts, 1.0);
+  if (s.run_pace.size() == static_cast<std::size_t>(parts) &&
+      std::all_of(s.run_pace.begin(), s.run_pace.end(), [](double p) { return p > 0; })) {
+    for (int k = 0; k < parts; ++k) w[k] = 1.0 / s.run_pace[k];
+    const double top = *std::max_element(w.begin(), w.end());
+    for (double& x : w) x = std::max(x, top * 0.75);
+  }
+  std::vector<double> end(parts + 1, 0.0);
+  for (int k = 0; k < parts; ++k) end[k + 1] = end[k] + w[k];
+  for (double& x : end) x /= end[parts];
+  end[parts] = 1.0;
+  return end;
+}
 
 // The points a pass left, in id order, each with a start (a tet near it, or kNoStart),
 // held without a list of them: a list of the points with a start each was 8 bytes a point
@@ -173,9 +200,11 @@ void slab_pass(DelaunayState& s, const std::vector<CavityInserter<Range>>& runs,
       ++j;
     });
     cut[0] = -std::numeric_limits<double>::infinity(), cut[parts] = std::numeric_limits<double>::infinity();
+    const std::vector<double> share = run_shares(s, parts);
     for (int k = 1; k < parts; ++k) {
-      std::nth_element(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(samples * k / parts), x.end());
-      cut[k] = x[samples * k / parts];
+      const auto i = std::min(x.size() - 1, static_cast<std::size_t>(double(x.size()) * share[k]));
+      std::nth_element(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(i), x.end());
+      cut[k] = x[i];
     }
   }
   auto slab_of = [&](VertexId v) {
@@ -326,8 +355,9 @@ CavityBatchStats insert_batch_by_cavity(DelaunayState& s, LastBatch* last) {
   const std::size_t np = points.size();
   if (np == 0) return {};
   const int parts = static_cast<int>(std::min<std::size_t>(s.rt.threads, np / 256 + 1));
+  const std::vector<double> share = run_shares(s, parts);
   std::vector<std::size_t> b(parts + 1);
-  for (int k = 0; k <= parts; ++k) b[k] = np * k / parts;
+  for (int k = 0; k <= parts; ++k) b[k] = std::min(np, static_cast<std::size_t>(double(np) * share[k]));
   if (s.vertex_mark.size() * 3 < s.pts.size()) s.vertex_mark.assign(s.pts.size() / 3, 0);
   // Each run gets s.cavity_rate slots per point and a margin. Slots given and not used stay
   // dead, faulted in for nothing, so the rate is the last batch's (see the end); a run that
@@ -351,7 +381,9 @@ CavityBatchStats insert_batch_by_cavity(DelaunayState& s, LastBatch* last) {
   points.check_starts(ins, b);
   LeftPoints left(s, last);
   std::vector<std::size_t> stopped(parts, 0);
+  std::vector<double> pace(parts, 0.0);
   parallel_tasks(s.rt, parts, [&](int k) {
+    const auto t0 = std::chrono::steady_clock::now();
     const VertexId lo = ins[k].range().lo;
     points.visit(k, ins[k], b, [&](VertexId v, TetId t) {
       if (ins[k].insert(v, t == kNoStart ? kNoTet : t)) {
@@ -361,7 +393,12 @@ CavityBatchStats insert_batch_by_cavity(DelaunayState& s, LastBatch* last) {
         ++stopped[k];
       }
     });
+    const std::chrono::duration<double> dt = std::chrono::steady_clock::now() - t0;
+    pace[k] = dt.count() / double(std::max<std::size_t>(1, b[k + 1] - b[k]));
   });
+  std::size_t fewest = np;
+  for (int k = 0; k < parts; ++k) fewest = std::min(fewest, b[k + 1] - b[k]);
+  if (fewest >= kPacedRun) s.run_pace = std::move(pace);
   for (std::size_t n : stopped) left.add_count(n);
   CavityBatchStats out;
   for (const auto& in : ins) out.sorted += in.sorted;

@@ -234,6 +234,44 @@ TEST(CavityKernel, SlabSlotsAreARunsLeftoverToppedUp) {
   EXPECT_TRUE(s.free_slots.empty());
 }
 
+// The runs of a batch are cut by the threads' paces in an earlier batch (one core of the
+// benchmark machine ran slower than the other), so their borders lie anywhere on the curve,
+// not at an even cut. Here every batch is cut unevenly, the slower thread first and then
+// last, on a lattice and on uniform points, with 2 and 3 threads.
+static void uneven_runs(Distribution dist, int threads) {
+  const std::size_t n = dist == Distribution::kLattice ? 27000 : test::scaled(80000);
+  std::vector<double> xyz = generate_points(dist, n, 3);
+  DelaunayState s;
+  s.rt.threads = threads;
+  s.flip_scratch = false;
+  Triangulation tri;
+  setup_phase(s, xyz.data(), n, tri);
+  insert_remaining(s);
+  for (int batch = 0; s.active_level > 0; ++batch) {
+    std::optional<LastBatch> last = activate_next_cavity_batch(s);
+    s.run_pace.assign(static_cast<std::size_t>(threads), 1e-6);
+    s.run_pace[batch % 2 ? threads - 1 : 0] = 4e-6;
+    insert_batch_by_cavity(s, last ? &*last : nullptr);
+    ASSERT_TRUE(s.pending.empty());
+    ASSERT_EQ(check_mesh(s.mesh, s.pts.data()), "");
+    ASSERT_EQ(s.run_pace.size(), static_cast<std::size_t>(threads));  // kept, or measured
+    for (double p : s.run_pace) EXPECT_GT(p, 0.0);
+  }
+  write_output(s, tri);
+  expect_verified(xyz, tri);
+  expect_neighbors_consistent(tri);
+  EXPECT_EQ(test::canonical_tets(tri.tets), test::canonical_tets(test::cgal_delaunay(xyz.data(), n)));
+}
+
+TEST(CavityKernel, UnevenRunsOnALattice) {
+  uneven_runs(Distribution::kLattice, 2);
+  uneven_runs(Distribution::kLattice, 3);
+}
+TEST(CavityKernel, UnevenRunsOnUniformPoints) {
+  uneven_runs(Distribution::kUniform, 2);
+  uneven_runs(Distribution::kUniform, 3);
+}
+
 TEST(CavityKernel, RunsOutOfSlotsWhenTheRateIsTooLow) { run_out_of_slots(2); }
 TEST(CavityKernel, OneThreadRunOutOfSlotsStaysInTheKernel) { run_out_of_slots(1); }
 
