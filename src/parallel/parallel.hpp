@@ -8,6 +8,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
@@ -46,15 +47,18 @@ class FirstException {
 };
 
 namespace detail {
-// f(i) for i < n, on rt.threads threads from `min_items` items on (else on this one).
+// f(i) for i < n, on rt.threads threads from `min_items` items on (else on this one), handed
+// out `chunk` items at a time to whichever thread is free: the cores of the machine measured
+// did not always run at one speed (one took a fifth longer per point than the other for a
+// whole run), and with even shares the faster waited for the slower at every loop's end.
 template <class F>
-void run_items(const Runtime& rt, std::size_t n, std::size_t min_items, F&& f) {
+void run_items(const Runtime& rt, std::size_t n, std::size_t min_items, std::size_t chunk, F&& f) {
   if (n < min_items || rt.threads <= 1) {
     for (std::size_t i = 0; i < n; ++i) f(i);
     return;
   }
   FirstException failure;
-#pragma omp parallel for schedule(static) num_threads(rt.threads)
+#pragma omp parallel for schedule(dynamic, chunk) num_threads(rt.threads)
   for (std::size_t i = 0; i < n; ++i) failure.run([&] { f(i); });
   failure.rethrow();
 }
@@ -63,7 +67,9 @@ void run_items(const Runtime& rt, std::size_t n, std::size_t min_items, F&& f) {
 // f(i) for i < n, for small items: fewer than 2048 run on this thread.
 template <class F>
 void parallel_for(const Runtime& rt, std::size_t n, F&& f) {
-  detail::run_items(rt, n, 2048, f);
+  // 16 chunks per thread, of 1024 items or more (a chunk costs a shared counter's update)
+  const std::size_t chunk = std::max<std::size_t>(1024, n / (16 * static_cast<std::size_t>(std::max(1, rt.threads))));
+  detail::run_items(rt, n, 2048, chunk, f);
 }
 
 // f(i) for i < n where each item is a block of work (a huge page to fault in, thousands of
@@ -72,7 +78,7 @@ void parallel_for(const Runtime& rt, std::size_t n, F&& f) {
 // growth (95 pages at 1M points, a tenth of the run's samples) ran on one thread.
 template <class F>
 void parallel_blocks(const Runtime& rt, std::size_t n, F&& f) {
-  detail::run_items(rt, n, 2, f);
+  detail::run_items(rt, n, 2, 1, f);
 }
 
 // Runs task(k) for k < tasks, each on its own thread (for work split into one part per

@@ -47,7 +47,8 @@ using cavity::kMargin, cavity::kNoStart, cavity::kNoTet;
 // core idled for up to a quarter of the batch. The pace of a small batch is noisy (a sphere
 // shell's first batch, 6.8K points a run: 1.9 and 4.1 us), and a region's points do not all
 // cost the same (its second batch: 2.3 and 4.0 us, its third 2.0 and 2.6), so a share is
-// never under 3/4 of the largest. The slab pass cuts its slabs by the same shares.
+// never under 3/4 of the largest. The slab pass's slabs stay even: each takes what its run
+// left of its slots, and slabs cut by the paces left about 1 MB of them dead at 1M points.
 constexpr std::size_t kPacedRun = 32768;
 std::vector<double> run_shares(const DelaunayState& s, int parts) {
   std::vector<double> w(parts, 1.0);
@@ -200,9 +201,8 @@ void slab_pass(DelaunayState& s, const std::vector<CavityInserter<Range>>& runs,
       ++j;
     });
     cut[0] = -std::numeric_limits<double>::infinity(), cut[parts] = std::numeric_limits<double>::infinity();
-    const std::vector<double> share = run_shares(s, parts);
     for (int k = 1; k < parts; ++k) {
-      const auto i = std::min(x.size() - 1, static_cast<std::size_t>(double(x.size()) * share[k]));
+      const std::size_t i = x.size() * k / parts;
       std::nth_element(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(i), x.end());
       cut[k] = x[i];
     }
