@@ -146,27 +146,54 @@ bool CavityInserter<Share>::grow(TetId start, const double* q) {
     // neighbours fetched ahead: no change).
     for (int f = 0; f < 4; ++f) __builtin_prefetch(m.tet(ref_tet(m.neighbor(u, f))));
   };
-  auto visit = [&](TetId t, int f) {  // false: a conflicting tet this thread does not own
-    const FacetRef r = m.neighbor(t, f);
-    const TetId u = ref_tet(r);
-    if (m.vertex(u, 0) == kInCavity) return true;
-    if (!conflict(u, q)) {
-      if (nb == bnd_.size()) bnd_.resize(2 * nb + 64);
-      bnd_[nb++] = make_ref(t, f);
-      return true;
+  // The neighbours of t across facets fs[0..n): the real ones not in the cavity are tested
+  // two at a time (Predicates::insphere_pair, one filter on two lanes: 400K uniform points, 1
+  // thread, 12 interleaved runs, 0.987 of the time), then all are taken in order (a ghost's
+  // answer may depend on what joined just before). false: a conflicting tet this thread does
+  // not own.
+  const double* const pts = s_.pts.data();
+  auto visit = [&](TetId t, const int* fs, int n) {
+    FacetRef r[4];
+    int test[4], todo = 0;
+    signed char in[4];  // -1 in the cavity already, 0 or 1 tested, 2 a ghost to test in turn
+    const double* p[4][4];
+    for (int j = 0; j < n; ++j) {
+      r[j] = m.neighbor(t, fs[j]);
+      const VertexId* w = m.tet(ref_tet(r[j]));
+      if (w[0] == kInCavity) {
+        in[j] = -1;
+      } else if ((w[0] == kGhostVertex) | (w[1] == kGhostVertex) | (w[2] == kGhostVertex) | (w[3] == kGhostVertex)) {
+        in[j] = 2;
+      } else {
+        for (int i = 0; i < 4; ++i) p[todo][i] = point_of(pts, w[i]);
+        test[todo++] = j;
+      }
     }
-    if (!owns(u)) return false;
-    add(u, ref_facet(r));
+    int k = 0;
+    for (; k + 1 < todo; k += 2) {
+      Sign o[2];
+      s_.pred.insphere_pair(p[k], p[k + 1], q, o);
+      in[test[k]] = o[0] == Sign::kPositive, in[test[k + 1]] = o[1] == Sign::kPositive;
+    }
+    if (k < todo) in[test[k]] = s_.pred.insphere(p[k][0], p[k][1], p[k][2], p[k][3], q) == Sign::kPositive;
+    for (int j = 0; j < n; ++j) {
+      if (in[j] < 0) continue;
+      const TetId u = ref_tet(r[j]);
+      if (in[j] == 2 ? !conflict(u, q) : in[j] == 0) {
+        if (nb == bnd_.size()) bnd_.resize(2 * nb + 64);
+        bnd_[nb++] = make_ref(t, fs[j]);
+        continue;
+      }
+      if (!owns(u)) return false;
+      add(u, ref_facet(r[j]));
+    }
     return true;
   };
+  static constexpr int kAll[4] = {0, 1, 2, 3};
   add(start, 0);
-  bool ok = visit(start, 0);
-  for (int f = 1; f < 4 && ok; ++f) ok = visit(start, f);
-  for (std::size_t i = 1; i < nc && ok; ++i) {
-    const TetId t = ref_tet(cav_[i]);
-    const int* other = kFacetVertex[ref_facet(cav_[i])];  // the three facets but the back one
-    ok = visit(t, other[0]) && visit(t, other[1]) && visit(t, other[2]);
-  }
+  bool ok = visit(start, kAll, 4);
+  for (std::size_t i = 1; i < nc && ok; ++i)  // the three facets but the back one
+    ok = visit(ref_tet(cav_[i]), kFacetVertex[ref_facet(cav_[i])], 3);
   n_cav_ = nc, n_bnd_ = nb;
   if (!ok) unmark();
   return ok;

@@ -145,4 +145,40 @@ inline Eval insphere_eval(const double* a, const double* b, const double* c, con
   return {det, perm};
 }
 
+// Two insphere determinants at once, lane k for the tet p[k] = (a, b, c, d) against the one
+// point e: insphere_eval's det, the same operations in the same order on two lanes (GCC's
+// vector extension; SSE2 on every x86-64), so each lane is bit for bit the double that
+// insphere_eval gives for that tet, and the static filter's bound holds for it unchanged.
+#if defined(__GNUC__)
+#define DT3_PRED_PAIRS 1
+using Pair = double __attribute__((vector_size(16)));
+
+inline Pair mul(Pair a, Pair b) noexcept {
+  Pair p = a * b;
+  DT3_PRED_OPAQUE(p);
+  return p;
+}
+
+inline Pair insphere_det_pair(const double* const p0[4], const double* const p1[4], const double* e) noexcept {
+  const Pair ex = {e[0], e[0]}, ey = {e[1], e[1]}, ez = {e[2], e[2]};
+  auto lanes = [&](int i, int c) { return Pair{p0[i][c], p1[i][c]}; };
+  const Pair ax = lanes(0, 0) - ex, ay = lanes(0, 1) - ey, az = lanes(0, 2) - ez;
+  const Pair bx = lanes(1, 0) - ex, by = lanes(1, 1) - ey, bz = lanes(1, 2) - ez;
+  const Pair cx = lanes(2, 0) - ex, cy = lanes(2, 1) - ey, cz = lanes(2, 2) - ez;
+  const Pair dx = lanes(3, 0) - ex, dy = lanes(3, 1) - ey, dz = lanes(3, 2) - ez;
+  const Pair ab = mul(ax, by) - mul(bx, ay), bc = mul(bx, cy) - mul(cx, by);
+  const Pair cd = mul(cx, dy) - mul(dx, cy), da = mul(dx, ay) - mul(ax, dy);
+  const Pair ac = mul(ax, cy) - mul(cx, ay), bd = mul(bx, dy) - mul(dx, by);
+  const Pair abc = (mul(az, bc) - mul(bz, ac)) + mul(cz, ab);
+  const Pair bcd = (mul(bz, cd) - mul(cz, bd)) + mul(dz, bc);
+  const Pair cda = (mul(cz, da) + mul(dz, ac)) + mul(az, cd);
+  const Pair dab = (mul(dz, ab) + mul(az, bd)) + mul(bz, da);
+  const Pair la = (mul(ax, ax) + mul(ay, ay)) + mul(az, az);
+  const Pair lb = (mul(bx, bx) + mul(by, by)) + mul(bz, bz);
+  const Pair lc = (mul(cx, cx) + mul(cy, cy)) + mul(cz, cz);
+  const Pair ld = (mul(dx, dx) + mul(dy, dy)) + mul(dz, dz);
+  return (mul(ld, abc) - mul(lc, dab)) + (mul(lb, cda) - mul(la, bcd));
+}
+#endif
+
 }  // namespace dt3::detail

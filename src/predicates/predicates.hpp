@@ -87,6 +87,10 @@ class Predicates {
                       const double* e) const noexcept;
   Sign insphere(const double* a, const double* b, const double* c, const double* d,
                 const double* e) const noexcept;
+  // insphere() of two tets t0, t1 (their four points each) against one point e, into
+  // out[0], out[1]: the filter of both in one pass (the same values as two calls).
+  void insphere_pair(const double* const t0[4], const double* const t1[4], const double* e,
+                     Sign out[2]) const noexcept;
 
  private:
   double orient_bound_;

@@ -92,4 +92,25 @@ inline Sign Predicates::insphere(const double* a, const double* b, const double*
   return detail::insphere_perturbed(a, b, c, d, e);
 }
 
+inline void Predicates::insphere_pair(const double* const t0[4], const double* const t1[4],
+                                      const double* e, Sign out[2]) const noexcept {
+#if defined(DT3_PRED_PAIRS)
+  const detail::Pair det = detail::insphere_det_pair(t0, t1, e);
+  const double d[2] = {det[0], det[1]};
+  const double* const* t[2] = {t0, t1};
+  for (int k = 0; k < 2; ++k) {
+    if (std::fabs(d[k]) > insphere_bound_) [[likely]] {
+      detail::bump(detail::Counter::kInsphereStatic);
+      out[k] = -detail::sign_of(d[k]);
+    } else {
+      const Sign s = detail::insphere_after_static(t[k][0], t[k][1], t[k][2], t[k][3], e);
+      out[k] = s != Sign::kZero ? s : detail::insphere_perturbed(t[k][0], t[k][1], t[k][2], t[k][3], e);
+    }
+  }
+#else
+  out[0] = insphere(t0[0], t0[1], t0[2], t0[3], e);
+  out[1] = insphere(t1[0], t1[1], t1[2], t1[3], e);
+#endif
+}
+
 }  // namespace dt3

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 #include <vector>
 
@@ -31,6 +33,8 @@ struct Cloud {
 void compare_on(const Cloud& c, int tuples, Gen& g, CaseCount& n) {
   const Predicates pred = c.predicates();
   const int m = int(c.pts.size()) - 1;
+  const double* prev[4] = {};
+  bool have_prev = false;
   for (int i = 0; i < tuples; ++i) {
     const double* p[5];
     for (const double*& q : p) q = c.pts[g.integer(0, m)].data();
@@ -44,6 +48,31 @@ void compare_on(const Cloud& c, int tuples, Gen& g, CaseCount& n) {
     if (o != Sign::kZero && e_distinct) {
       ASSERT_EQ(pred.insphere(p[0], p[1], p[2], p[3], p[4]),
                 insphere(p[0], p[1], p[2], p[3], p[4]));
+      // Paired with the positive tet before it, against this e where e is none of its
+      // vertices: both lanes as the scalar calls, on the lattice cloud through the exact
+      // stage and the perturbation too.
+      const double* t0[4] = {prev[0], prev[1], prev[2], prev[3]};
+      const double* t1[4] = {p[0], p[1], p[2], p[3]};
+      bool prev_distinct = have_prev;
+      for (int k = 0; k < 4; ++k) prev_distinct = prev_distinct && prev[k] != p[4];
+      if (prev_distinct) {
+        Sign out[2];
+        pred.insphere_pair(t0, t1, p[4], out);
+        ASSERT_EQ(out[0], pred.insphere(t0[0], t0[1], t0[2], t0[3], p[4]));
+        ASSERT_EQ(out[1], pred.insphere(t1[0], t1[1], t1[2], t1[3], p[4]));
+#if defined(DT3_PRED_PAIRS)
+        // Each lane is bit for bit the scalar filter's value.
+        const detail::Pair det = detail::insphere_det_pair(t0, t1, p[4]);
+        const double lane[2] = {det[0], det[1]};
+        ASSERT_EQ(std::bit_cast<std::uint64_t>(lane[0]),
+                  std::bit_cast<std::uint64_t>(detail::insphere_eval(t0[0], t0[1], t0[2], t0[3], p[4]).det));
+        ASSERT_EQ(std::bit_cast<std::uint64_t>(lane[1]),
+                  std::bit_cast<std::uint64_t>(detail::insphere_eval(t1[0], t1[1], t1[2], t1[3], p[4]).det));
+#endif
+        n.add();
+      }
+      std::copy(p, p + 4, prev);
+      have_prev = true;
     }
     n.add();
   }
