@@ -82,6 +82,19 @@ inline double mul(double a, double b) noexcept {
   return p;
 }
 
+// Two doubles in one register (GCC's vector extension; SSE2 on every x86-64), for two
+// insphere tests at once (insphere_det_pair).
+#if defined(__GNUC__)
+#define DT3_PRED_PAIRS 1
+using Pair = double __attribute__((vector_size(16)));
+
+inline Pair mul(Pair a, Pair b) noexcept {
+  Pair p = a * b;
+  DT3_PRED_OPAQUE(p);
+  return p;
+}
+#endif
+
 inline Sign sign_of(double x) noexcept {
   return static_cast<Sign>(static_cast<int>(x > 0) - static_cast<int>(x < 0));
 }
@@ -108,6 +121,22 @@ inline Eval orient_eval(const double* a, const double* b, const double* c,
   return {det, perm};
 }
 
+// insphere_eval's determinant from the twelve differences p - e, on one double or on two lanes
+// (insphere_det_pair): one formula, so both give the same bits.
+template <class T>
+inline T insphere_det_of(T ax, T ay, T az, T bx, T by, T bz, T cx, T cy, T cz, T dx, T dy, T dz) noexcept {
+  const T ab = mul(ax, by) - mul(bx, ay), bc = mul(bx, cy) - mul(cx, by);
+  const T cd = mul(cx, dy) - mul(dx, cy), da = mul(dx, ay) - mul(ax, dy);
+  const T ac = mul(ax, cy) - mul(cx, ay), bd = mul(bx, dy) - mul(dx, by);
+  const T abc = (mul(az, bc) - mul(bz, ac)) + mul(cz, ab);
+  const T bcd = (mul(bz, cd) - mul(cz, bd)) + mul(dz, bc);
+  const T cda = (mul(cz, da) + mul(dz, ac)) + mul(az, cd);
+  const T dab = (mul(dz, ab) + mul(az, bd)) + mul(bz, da);
+  const T la = (mul(ax, ax) + mul(ay, ay)) + mul(az, az), lb = (mul(bx, bx) + mul(by, by)) + mul(bz, bz);
+  const T lc = (mul(cx, cx) + mul(cy, cy)) + mul(cz, cz), ld = (mul(dx, dx) + mul(dy, dy)) + mul(dz, dz);
+  return (mul(ld, abc) - mul(lc, dab)) + (mul(lb, cda) - mul(la, bcd));
+}
+
 // D = det rows [p - e, |p - e|^2] for p = a, b, c, d; insphere's sign is -sign(D).
 // Expanded along the lift column: D = (Ld abc - Lc dab) + (Lb cda - La bcd) with the 3x3
 // minors expanded along z over the 2x2 xy-minors. Roundings per monomial: 5 differences,
@@ -121,17 +150,13 @@ inline Eval insphere_eval(const double* a, const double* b, const double* c, con
   const double axby = mul(ax, by), bxay = mul(bx, ay), bxcy = mul(bx, cy), cxby = mul(cx, by);
   const double cxdy = mul(cx, dy), dxcy = mul(dx, cy), dxay = mul(dx, ay), axdy = mul(ax, dy);
   const double axcy = mul(ax, cy), cxay = mul(cx, ay), bxdy = mul(bx, dy), dxby = mul(dx, by);
-  const double ab = axby - bxay, bc = bxcy - cxby, cd = cxdy - dxcy;
-  const double da = dxay - axdy, ac = axcy - cxay, bd = bxdy - dxby;
-  const double abc = (mul(az, bc) - mul(bz, ac)) + mul(cz, ab);
-  const double bcd = (mul(bz, cd) - mul(cz, bd)) + mul(dz, bc);
-  const double cda = (mul(cz, da) + mul(dz, ac)) + mul(az, cd);
-  const double dab = (mul(dz, ab) + mul(az, bd)) + mul(bz, da);
+  const double det = insphere_det_of(ax, ay, az, bx, by, bz, cx, cy, cz, dx, dy, dz);
+  // The permanent's products and lifts are the determinant's again (the compiler computes
+  // each once).
   const double la = (mul(ax, ax) + mul(ay, ay)) + mul(az, az);
   const double lb = (mul(bx, bx) + mul(by, by)) + mul(bz, bz);
   const double lc = (mul(cx, cx) + mul(cy, cy)) + mul(cz, cz);
   const double ld = (mul(dx, dx) + mul(dy, dy)) + mul(dz, dz);
-  const double det = (mul(ld, abc) - mul(lc, dab)) + (mul(lb, cda) - mul(la, bcd));
 
   using std::fabs;
   const double p_ab = fabs(axby) + fabs(bxay), p_bc = fabs(bxcy) + fabs(cxby);
@@ -149,35 +174,13 @@ inline Eval insphere_eval(const double* a, const double* b, const double* c, con
 // point e: insphere_eval's det, the same operations in the same order on two lanes (GCC's
 // vector extension; SSE2 on every x86-64), so each lane is bit for bit the double that
 // insphere_eval gives for that tet, and the static filter's bound holds for it unchanged.
-#if defined(__GNUC__)
-#define DT3_PRED_PAIRS 1
-using Pair = double __attribute__((vector_size(16)));
-
-inline Pair mul(Pair a, Pair b) noexcept {
-  Pair p = a * b;
-  DT3_PRED_OPAQUE(p);
-  return p;
-}
-
+#if defined(DT3_PRED_PAIRS)
 inline Pair insphere_det_pair(const double* const p0[4], const double* const p1[4], const double* e) noexcept {
   const Pair ex = {e[0], e[0]}, ey = {e[1], e[1]}, ez = {e[2], e[2]};
   auto lanes = [&](int i, int c) { return Pair{p0[i][c], p1[i][c]}; };
-  const Pair ax = lanes(0, 0) - ex, ay = lanes(0, 1) - ey, az = lanes(0, 2) - ez;
-  const Pair bx = lanes(1, 0) - ex, by = lanes(1, 1) - ey, bz = lanes(1, 2) - ez;
-  const Pair cx = lanes(2, 0) - ex, cy = lanes(2, 1) - ey, cz = lanes(2, 2) - ez;
-  const Pair dx = lanes(3, 0) - ex, dy = lanes(3, 1) - ey, dz = lanes(3, 2) - ez;
-  const Pair ab = mul(ax, by) - mul(bx, ay), bc = mul(bx, cy) - mul(cx, by);
-  const Pair cd = mul(cx, dy) - mul(dx, cy), da = mul(dx, ay) - mul(ax, dy);
-  const Pair ac = mul(ax, cy) - mul(cx, ay), bd = mul(bx, dy) - mul(dx, by);
-  const Pair abc = (mul(az, bc) - mul(bz, ac)) + mul(cz, ab);
-  const Pair bcd = (mul(bz, cd) - mul(cz, bd)) + mul(dz, bc);
-  const Pair cda = (mul(cz, da) + mul(dz, ac)) + mul(az, cd);
-  const Pair dab = (mul(dz, ab) + mul(az, bd)) + mul(bz, da);
-  const Pair la = (mul(ax, ax) + mul(ay, ay)) + mul(az, az);
-  const Pair lb = (mul(bx, bx) + mul(by, by)) + mul(bz, bz);
-  const Pair lc = (mul(cx, cx) + mul(cy, cy)) + mul(cz, cz);
-  const Pair ld = (mul(dx, dx) + mul(dy, dy)) + mul(dz, dz);
-  return (mul(ld, abc) - mul(lc, dab)) + (mul(lb, cda) - mul(la, bcd));
+  return insphere_det_of(lanes(0, 0) - ex, lanes(0, 1) - ey, lanes(0, 2) - ez, lanes(1, 0) - ex, lanes(1, 1) - ey,
+                         lanes(1, 2) - ez, lanes(2, 0) - ex, lanes(2, 1) - ey, lanes(2, 2) - ez, lanes(3, 0) - ex,
+                         lanes(3, 1) - ey, lanes(3, 2) - ez);
 }
 #endif
 

@@ -179,6 +179,33 @@ TEST(Degenerate, CavityKernelCentreOfASphereOutOfSlots) {
   }
 }
 
+// Every batch of the cavity kernel as the pipeline runs them (the last by LastBatch), with
+// before(s, batch) ahead of each and after(batch stats) behind it, the mesh checked after
+// each; then the output, verified and compared with CGAL.
+template <class Before, class After>
+static void run_batches(const std::vector<double>& xyz, int threads, Before&& before, After&& after) {
+  const std::size_t n = xyz.size() / 3;
+  DelaunayState s;
+  s.rt.threads = threads;
+  s.flip_scratch = false;
+  Triangulation tri;
+  setup_phase(s, xyz.data(), n, tri);
+  insert_remaining(s);
+  for (int batch = 0; s.active_level > 0; ++batch) {
+    std::optional<LastBatch> last = activate_next_cavity_batch(s);
+    before(s, batch);
+    after(insert_batch_by_cavity(s, last ? &*last : nullptr));
+    ASSERT_TRUE(s.pending.empty());
+    ASSERT_EQ(check_mesh(s.mesh, s.pts.data()), "");
+    ASSERT_EQ(s.run_pace.size(), s.run_pace.empty() ? 0u : static_cast<std::size_t>(threads));
+    for (double p : s.run_pace) EXPECT_GT(p, 0.0);
+  }
+  write_output(s, tri);
+  expect_verified(xyz, tri);
+  expect_neighbors_consistent(tri);
+  EXPECT_EQ(test::canonical_tets(tri.tets), test::canonical_tets(test::cgal_delaunay(xyz.data(), n)));
+}
+
 // Each run of a batch gets slots for the rate of the batch before (plus a margin), so a batch
 // that makes more tets per point than the one before runs out of slots: the points left go
 // to the slab pass and then one by one. Here the rate is far too low for every batch.
@@ -187,28 +214,12 @@ TEST(Degenerate, CavityKernelCentreOfASphereOutOfSlots) {
 // MB); they now go in one by one by the cavity kernel's own serial pass, as with two.
 static void run_out_of_slots(int threads) {
   const std::size_t n = test::scaled(60000);
-  std::vector<double> xyz = generate_points(Distribution::kUniform, n, 5);
-  DelaunayState s;
-  s.rt.threads = threads;
-  s.flip_scratch = false;
-  Triangulation tri;
-  setup_phase(s, xyz.data(), n, tri);
-  insert_remaining(s);
   std::size_t slab = 0, serial = 0;
-  while (s.active_level > 0) {  // as the pipeline runs them, the last batch by LastBatch
-    std::optional<LastBatch> last = activate_next_cavity_batch(s);
-    s.cavity_rate = 1.0;
-    const CavityBatchStats b = insert_batch_by_cavity(s, last ? &*last : nullptr);
-    slab += b.slab, serial += b.serial;
-    ASSERT_TRUE(s.pending.empty());
-    ASSERT_EQ(check_mesh(s.mesh, s.pts.data()), "");
-  }
+  run_batches(
+      generate_points(Distribution::kUniform, n, 5), threads, [](DelaunayState& s, int) { s.cavity_rate = 1.0; },
+      [&](const CavityBatchStats& b) { slab += b.slab, serial += b.serial; });
   if (threads > 1) EXPECT_GT(slab, n / 2);  // most points were left by their run
   else EXPECT_GT(serial, n / 2);             // ... and with one run, to the serial pass
-  write_output(s, tri);
-  expect_verified(xyz, tri);
-  expect_neighbors_consistent(tri);
-  EXPECT_EQ(test::canonical_tets(tri.tets), test::canonical_tets(test::cgal_delaunay(xyz.data(), n)));
 }
 
 // The slab pass takes over what each run left of its slots, topped up from the free list and
@@ -240,27 +251,13 @@ TEST(CavityKernel, SlabSlotsAreARunsLeftoverToppedUp) {
 // last, on a lattice and on uniform points, with 2 and 3 threads.
 static void uneven_runs(Distribution dist, int threads) {
   const std::size_t n = dist == Distribution::kLattice ? 27000 : test::scaled(80000);
-  std::vector<double> xyz = generate_points(dist, n, 3);
-  DelaunayState s;
-  s.rt.threads = threads;
-  s.flip_scratch = false;
-  Triangulation tri;
-  setup_phase(s, xyz.data(), n, tri);
-  insert_remaining(s);
-  for (int batch = 0; s.active_level > 0; ++batch) {
-    std::optional<LastBatch> last = activate_next_cavity_batch(s);
-    s.run_pace.assign(static_cast<std::size_t>(threads), 1e-6);
-    s.run_pace[batch % 2 ? threads - 1 : 0] = 4e-6;
-    insert_batch_by_cavity(s, last ? &*last : nullptr);
-    ASSERT_TRUE(s.pending.empty());
-    ASSERT_EQ(check_mesh(s.mesh, s.pts.data()), "");
-    ASSERT_EQ(s.run_pace.size(), static_cast<std::size_t>(threads));  // kept, or measured
-    for (double p : s.run_pace) EXPECT_GT(p, 0.0);
-  }
-  write_output(s, tri);
-  expect_verified(xyz, tri);
-  expect_neighbors_consistent(tri);
-  EXPECT_EQ(test::canonical_tets(tri.tets), test::canonical_tets(test::cgal_delaunay(xyz.data(), n)));
+  run_batches(
+      generate_points(dist, n, 3), threads,
+      [&](DelaunayState& s, int batch) {
+        s.run_pace.assign(static_cast<std::size_t>(threads), 1e-6);
+        s.run_pace[batch % 2 ? threads - 1 : 0] = 4e-6;
+      },
+      [](const CavityBatchStats&) {});
 }
 
 TEST(CavityKernel, UnevenRunsOnALattice) {
