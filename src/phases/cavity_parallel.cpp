@@ -8,18 +8,18 @@
 //
 // Ranges are those of the local flipper (flip_local.cpp): the batch's points are in curve
 // order, cut into one run per thread (run_shares), and thread k owns a tet when all its
-// vertices lie in [lo_k, hi_k) (the infinite vertex counts as in every range). A thread inserts a point only
-// if every tet in conflict with it is owned; it reads only owned tets and tets that share a
-// facet with one (at least three vertices in its range; and, for a ghost tet whose hull
-// plane holds the point, the real tet behind it, which has two), and it writes only owned
-// tets, the new ones (all owned) and the back links of the cavity's outer neighbours. No tet
-// has three vertices in two ranges, so no two threads touch a common tet. Conflicts never
-// reach past an owned region unseen: the conflict region of a point is connected, so a
-// thread that meets a conflicting tet it does not own stops there and leaves the point for
-// a later pass, having written nothing. Inserting two points in disjoint owned regions at
-// once is the same as inserting them one after the other, so each batch ends exactly
-// Delaunay. The points left are tried again in slabs across the runs' borders (the same
-// rules, with a slab of coordinates for a range of ids), then one by one.
+// vertices lie in [lo_k, hi_k) (the infinite vertex counts as in every range). A thread
+// inserts a point only if every tet in conflict with it is owned; it reads only owned tets
+// and tets that share a facet with one (at least three vertices in its range; and, for a
+// ghost tet whose hull plane holds the point, the real tet behind it, which has two), and
+// it writes only owned tets, the new ones (all owned) and the back links of the cavity's
+// outer neighbours. No tet has three vertices in two ranges, so no two threads touch a
+// common tet. Conflicts never reach past an owned region unseen: the conflict region of a
+// point is connected, so a thread that meets a conflicting tet it does not own stops there
+// and leaves the point for a later pass, having written nothing. Inserting two points in
+// disjoint owned regions at once is the same as inserting them one after the other, so each
+// batch ends exactly Delaunay. The points left are tried again in slabs across the runs'
+// borders (the same rules, with a slab of coordinates for a range of ids), then one by one.
 #include "phases/cavity_parallel.hpp"
 
 #include <algorithm>
