@@ -402,6 +402,7 @@ CavityBatchStats insert_batch_by_cavity(DelaunayState& s, LastBatch* last) {
   for (std::size_t n : stopped) left.add_count(n);
   CavityBatchStats out;
   for (const auto& in : ins) out.sorted += in.sorted;
+  for (int k = 0; k < parts; ++k) out.run_points.push_back(b[k + 1] - b[k]);
   SpareSlots spare;
   if (parts > 1 && parts < 0xFFFF && left.size() >= 64 * std::size_t(parts)) {  // (slab ids are 16 bits)
     out.slab = left.size();

@@ -1,6 +1,8 @@
 // cavity_parallel.hpp - the cavity kernel (Bowyer-Watson insertion in parallel ranges).
 #pragma once
 
+#include <vector>
+
 #include "phases/batches.hpp"
 #include "phases/state.hpp"
 
@@ -10,6 +12,7 @@ struct CavityBatchStats {
   std::size_t slab = 0;    // points whose cavity crossed a range's border: the second pass
   std::size_t serial = 0;  // ... and then a slab's border too: in one by one
   std::size_t sorted = 0;  // cavities too big for the pairing table, paired by a sort
+  std::vector<std::size_t> run_points;  // per run of the first pass, its points (cut by pace)
 };
 
 // Inserts every pending point (one batch, sorted by id, each with a start tet in loc), or

@@ -248,16 +248,28 @@ TEST(CavityKernel, SlabSlotsAreARunsLeftoverToppedUp) {
 // The runs of a batch are cut by the threads' paces in an earlier batch (one core of the
 // benchmark machine ran slower than the other), so their borders lie anywhere on the curve,
 // not at an even cut. Here every batch is cut unevenly, the slower thread first and then
-// last, on a lattice and on uniform points, with 2 and 3 threads.
+// last, on a lattice and on uniform points, with 2 and 3 threads; the runs' sizes show the
+// cut. (A 30^3 lattice had one batch big enough to cut, so the first run was never the slow
+// one there; 40^3 has two.)
 static void uneven_runs(Distribution dist, int threads) {
-  const std::size_t n = dist == Distribution::kLattice ? 27000 : test::scaled(80000);
+  const std::size_t n = dist == Distribution::kLattice ? 64000 : test::scaled(80000);
+  int slow = 0;
+  std::size_t uneven = 0;
   run_batches(
       generate_points(dist, n, 3), threads,
       [&](DelaunayState& s, int batch) {
+        slow = batch % 2 ? threads - 1 : 0;
         s.run_pace.assign(static_cast<std::size_t>(threads), 1e-6);
-        s.run_pace[batch % 2 ? threads - 1 : 0] = 4e-6;
+        s.run_pace[static_cast<std::size_t>(slow)] = 4e-6;
       },
-      [](const CavityBatchStats&) {});
+      [&](const CavityBatchStats& b) {
+        if (b.run_points.size() != static_cast<std::size_t>(threads)) return;  // a batch too small to cut
+        // the slow thread's share is 3/4 of the others' (the floor), never more
+        for (int k = 0; k < threads; ++k)
+          if (k != slow) EXPECT_LT(b.run_points[slow] * 5, b.run_points[k] * 4) << k;
+        ++uneven;
+      });
+  EXPECT_GE(uneven, 2u);  // both the first and the last run were the slow one
 }
 
 TEST(CavityKernel, UnevenRunsOnALattice) {
