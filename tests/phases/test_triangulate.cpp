@@ -252,7 +252,7 @@ TEST(CavityKernel, SlabSlotsAreARunsLeftoverToppedUp) {
 // cut. (A 30^3 lattice had one batch big enough to cut, so the first run was never the slow
 // one there; 40^3 has two.)
 static void uneven_runs(Distribution dist, int threads) {
-  const std::size_t n = dist == Distribution::kLattice ? 64000 : test::scaled(80000);
+  const std::size_t n = dist == Distribution::kLattice ? 64000 : test::scaled(80000, 64000);  // two batches to cut
   int slow = 0;
   std::size_t uneven = 0;
   run_batches(
