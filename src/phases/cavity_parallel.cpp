@@ -350,11 +350,12 @@ class BatchPoints {
 
 }  // namespace
 
-CavityBatchStats insert_batch_by_cavity(DelaunayState& s, LastBatch* last) {
+CavityBatchStats insert_batch_by_cavity(DelaunayState& s, LastBatch* last, int max_runs) {
   BatchPoints points(s, last);
   const std::size_t np = points.size();
   if (np == 0) return {};
-  const int parts = static_cast<int>(std::min<std::size_t>(s.rt.threads, np / 256 + 1));
+  const int runs = max_runs > 0 ? std::min(s.rt.threads, max_runs) : s.rt.threads;
+  const int parts = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(runs), np / 256 + 1));
   const std::vector<double> share = run_shares(s, parts);
   std::vector<std::size_t> b(parts + 1);
   for (int k = 0; k <= parts; ++k) b[k] = std::min(np, static_cast<std::size_t>(double(np) * share[k]));

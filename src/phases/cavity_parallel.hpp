@@ -17,7 +17,8 @@ struct CavityBatchStats {
 
 // Inserts every pending point (one batch, sorted by id, each with a start tet in loc), or
 // with `last` every point of the last batch, into a mesh that is exactly Delaunay, which it
-// stays; pending is empty afterwards.
-CavityBatchStats insert_batch_by_cavity(DelaunayState& s, LastBatch* last = nullptr);
+// stays; pending is empty afterwards. max_runs > 0 caps the first pass's runs (1: one run
+// that holds every tet, for a batch in a mesh too small to share out).
+CavityBatchStats insert_batch_by_cavity(DelaunayState& s, LastBatch* last = nullptr, int max_runs = 0);
 
 }  // namespace dt3

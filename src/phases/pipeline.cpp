@@ -158,7 +158,11 @@ void rounds(DelaunayState& s, const Options& opt, Stats& st) {
 // 1M 2.43 -> 2.35 s, 4M 10.2 -> 9.7 s, minimums; and no second record buffer).
 void cavity_batches(DelaunayState& s, const Options& opt, Stats& st) {
   auto t0 = Clock::now();
-  st.first_batch = insert_remaining(s);
+  // The first batch lies in the first tet and its ghosts, which no run of a parallel pass
+  // could own: one run holds everything (insert_remaining(), with a mark per tet and a sort
+  // of the boundary edges per cavity, took 0.015-0.020 s for 1M uniform points' 1980).
+  st.first_batch = s.pending.size();
+  insert_batch_by_cavity(s, nullptr, 1);
   st.seconds_insert += since(t0);
   while (s.active_level > 0) {
     auto ta = Clock::now();
