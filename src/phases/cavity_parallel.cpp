@@ -25,6 +25,7 @@
 #include <algorithm>
 #include <bit>
 #include <chrono>
+#include <cmath>
 #include <limits>
 #include <optional>
 #include <utility>
@@ -33,23 +34,53 @@
 
 namespace dt3 {
 
+// The pace to cut the next batch by, from this batch's (`now`: seconds per point per run) and
+// the batch before's (s.pace_seen): a thread's pace relative to the mean counts only where it
+// was more than 5% off in both batches, on the same side (the one nearer the mean is taken),
+// and only after a batch of kPacedRun points or more in every run. One batch alone misled:
+// at 1M uniform points a thread took 3.42 us a point in the second batch against the other's
+// 2.28, then both 2.11-2.15 in the third, so the cut by the second left one core idle for
+// 0.29 s of its 1.08 (in the same process the first batch had the other thread the slower:
+// 5.47 against 4.97 us). Within 5% the paces are noise (second batches 0-3% apart, the
+// third's runs then 0-4% apart in either direction).
+namespace {
+constexpr std::size_t kPacedRun = 32768, kWitnessRun = 4096;
+constexpr double kPaceNoise = 0.05;
+
+void to_relative(std::vector<double>& p) {
+  double mean = 0;
+  for (double x : p) mean += x / double(p.size());
+  for (double& x : p) x = mean > 0 ? x / mean : 1.0;
+}
+}  // namespace
+
+void next_run_pace(DelaunayState& s, std::vector<double> now, std::size_t fewest) {
+  if (fewest < kWitnessRun) return;
+  std::vector<double> was = std::move(s.pace_seen);
+  s.pace_seen = now;
+  if (fewest < kPacedRun || was.size() != now.size()) return;
+  to_relative(now), to_relative(was);
+  for (std::size_t k = 0; k < now.size(); ++k) {
+    const double a = now[k] - 1, b = was[k] - 1;
+    const bool off = (a > kPaceNoise && b > kPaceNoise) || (a < -kPaceNoise && b < -kPaceNoise);
+    now[k] = off ? 1 + (std::fabs(a) < std::fabs(b) ? a : b) : 1.0;
+  }
+  s.run_pace = std::move(now);
+}
+
 namespace {
 
 using cavity::CavityInserter, cavity::Range, cavity::Slab, cavity::SlotBlock, cavity::take_slots, cavity::topped_up;
 using cavity::kMargin, cavity::kNoStart, cavity::kNoTet;
 
 // Where the runs' shares of a batch end, as fractions (parts + 1 of them, from 0 to 1), in
-// proportion to each thread's speed in an earlier batch (its run's seconds per point there),
-// equal until a batch had kPacedRun points or more in every run. Points cost about the same
-// on either side of a border, but this machine's two cores did not run at one speed: at 1M
-// uniform points one thread took 2.20-2.25 us a point in every batch of a run and the other
-// 2.65-2.82 (which of them was the slower changed from run to run), so with equal shares one
-// core idled for up to a quarter of the batch. The pace of a small batch is noisy (a sphere
-// shell's first batch, 6.8K points a run: 1.9 and 4.1 us), and a region's points do not all
-// cost the same (its second batch: 2.3 and 4.0 us, its third 2.0 and 2.6), so a share is
-// never under 3/4 of the largest. The slab pass's slabs stay even: each takes what its run
-// left of its slots, and slabs cut by the paces left about 1 MB of them dead at 1M points.
-constexpr std::size_t kPacedRun = 32768;
+// proportion to each thread's speed (s.run_pace). Points cost about the same on either side
+// of a border, but this machine's two cores did not always run at one speed: in some
+// processes, at 1M uniform points, one thread took 2.20-2.25 us a point in every batch and
+// the other 2.65-2.82 (which of them was the slower changed from run to run), so with equal
+// shares one core idled for up to a quarter of the batch. A share is never under 3/4 of the
+// largest. The slab pass's slabs stay even: each takes what its run left of its slots, and
+// slabs cut by the paces left about 1 MB of them dead at 1M points.
 std::vector<double> run_shares(const DelaunayState& s, int parts) {
   std::vector<double> w(parts, 1.0);
   if (s.run_pace.size() == static_cast<std::size_t>(parts) &&
@@ -399,7 +430,7 @@ CavityBatchStats insert_batch_by_cavity(DelaunayState& s, LastBatch* last, int m
   });
   std::size_t fewest = np;
   for (int k = 0; k < parts; ++k) fewest = std::min(fewest, b[k + 1] - b[k]);
-  if (fewest >= kPacedRun) s.run_pace = std::move(pace);
+  next_run_pace(s, std::move(pace), fewest);
   for (std::size_t n : stopped) left.add_count(n);
   CavityBatchStats out;
   for (const auto& in : ins) out.sorted += in.sorted;

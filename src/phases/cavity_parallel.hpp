@@ -21,4 +21,9 @@ struct CavityBatchStats {
 // that holds every tet, for a batch in a mesh too small to share out).
 CavityBatchStats insert_batch_by_cavity(DelaunayState& s, LastBatch* last = nullptr, int max_runs = 0);
 
+// After a batch's first pass: s.run_pace for the next batch from the seconds per point each
+// run took (`now`, one per run; `fewest` points in the smallest run) and the batch before's,
+// kept in s.pace_seen (the rule is in cavity_parallel.cpp).
+void next_run_pace(DelaunayState& s, std::vector<double> now, std::size_t fewest);
+
 }  // namespace dt3

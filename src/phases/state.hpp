@@ -59,7 +59,9 @@ struct DelaunayState {
   bool flip_scratch = true;  // the flip kernel: vote, owner, flip_epoch, nonstrict (set before set-up)
   BigVector<std::uint8_t> vertex_mark;  // cavity kernel, per vertex: id on a cavity's boundary
   double cavity_rate = 7.0;  // cavity kernel: slots per point of a batch (cavity_parallel.cpp)
-  std::vector<double> run_pace;  // cavity kernel: per thread, seconds per point of its last run (cavity_parallel.cpp)
+  // Cavity kernel (cavity_parallel.cpp): per thread, the pace to cut the next batch's runs
+  // by (relative: 1 = the mean), and the seconds per point each run of the last batch took.
+  std::vector<double> run_pace, pace_seen;
   bool check_cavities = false;  // cavity kernel: check each new tet's orientation (Options::check)
   std::vector<std::uint32_t> scan;
   std::vector<std::uint8_t> flip_epoch;  // per tet: (flip phase number mod 256) that last wrote it

@@ -281,6 +281,42 @@ TEST(CavityKernel, UnevenRunsOnUniformPoints) {
   uneven_runs(Distribution::kUniform, 3);
 }
 
+// The runs are cut by a thread's pace only when two batches in a row saw it more than 5% off
+// the mean on the same side, by the smaller of the two. The regression: one batch's slow thread
+// (3.42 against 2.28 us a point, 1M uniform points) was as fast as the other in the next batch,
+// and the cut by the one batch left a core idle for a quarter of it.
+TEST(CavityKernel, RunsAreCutByAPaceSeenInTwoBatches) {
+  DelaunayState s;
+  next_run_pace(s, {2.75e-6, 2.25e-6}, 6000);  // a first witness
+  EXPECT_TRUE(s.run_pace.empty());
+  next_run_pace(s, {3.42e-6, 2.28e-6}, 50000);  // thread 0 slower in both
+  ASSERT_EQ(s.run_pace.size(), 2u);
+  EXPECT_NEAR(s.run_pace[0], 1.1, 1e-9);  // the nearer the mean: 2.75 / 2.5, not 3.42 / 2.85
+  EXPECT_NEAR(s.run_pace[1], 0.9, 1e-9);
+
+  next_run_pace(s, {2.81e-6, 3.54e-6}, 50000);  // now thread 1 slower: even again
+  EXPECT_EQ(s.run_pace, (std::vector<double>{1.0, 1.0}));
+
+  next_run_pace(s, {2.90e-6, 3.60e-6}, 50000);  // thread 1 slower twice
+  EXPECT_GT(s.run_pace[1], 1.05);
+  next_run_pace(s, {2.12e-6, 2.18e-6}, 50000);  // within 5% of the mean: noise
+  EXPECT_EQ(s.run_pace, (std::vector<double>{1.0, 1.0}));
+
+  // Runs under kWitnessRun points change nothing; a batch of runs under kPacedRun is only a
+  // witness for the next; a witness with another number of runs is none.
+  s.run_pace = {1.1, 0.9};
+  next_run_pace(s, {1.0e-6, 9.0e-6}, 1000);
+  EXPECT_EQ(s.run_pace, (std::vector<double>{1.1, 0.9}));
+  next_run_pace(s, {1.0e-6, 2.0e-6}, 20000);
+  EXPECT_EQ(s.run_pace, (std::vector<double>{1.1, 0.9}));
+  next_run_pace(s, {1.0e-6, 2.0e-6}, 40000);
+  EXPECT_NEAR(s.run_pace[0], 2.0 / 3.0, 1e-9);
+  next_run_pace(s, {1.0e-6, 2.0e-6, 3.0e-6}, 40000);
+  EXPECT_NEAR(s.run_pace[0], 2.0 / 3.0, 1e-9);  // no witness with three runs: kept
+  next_run_pace(s, {3.0e-6, 2.0e-6, 1.0e-6}, 40000);  // thread 0 slower now, faster before
+  EXPECT_EQ(s.run_pace, (std::vector<double>{1.0, 1.0, 1.0}));
+}
+
 TEST(CavityKernel, RunsOutOfSlotsWhenTheRateIsTooLow) { run_out_of_slots(2); }
 TEST(CavityKernel, OneThreadRunOutOfSlotsStaysInTheKernel) { run_out_of_slots(1); }
 
