@@ -37,8 +37,8 @@ def machine_section(machine, rows):
             ["Transparent huge pages", f"`{machine.get('transparent_hugepage')}`"],
             ["Load average when the matrix started", ", ".join(f"{x:.2f}" for x in load or [])],
             ["Matrix started", machine.get("date")],
-            ["Runs recorded", f"{len(rows)} rows, from {rows[0]['timestamp']} to "
-                              f"{rows[-1]['timestamp']}" if rows else "none"]]
+            ["Runs recorded", f"{len(rows)} rows, from {min(r['timestamp'] for r in rows)} to "
+                              f"{max(r['timestamp'] for r in rows)}" if rows else "none"]]
     body += [[f"`{name}`", version] for name, version in pk.items()]
     text = "## Machine\n\n" + table(["", ""], body)
     if load and machine.get("cores") and load[0] > 0.5 * machine["cores"]:
