@@ -282,7 +282,7 @@ TEST(CavityKernel, UnevenRunsOnUniformPoints) {
 }
 
 // The runs are cut by a thread's pace only when two batches in a row saw it more than 5% off
-// the mean on the same side, by the smaller of the two. The regression: one batch's slow thread
+// the mean on the same side, by the one nearer the mean. The regression: one batch's slow thread
 // (3.42 against 2.28 us a point, 1M uniform points) was as fast as the other in the next batch,
 // and the cut by the one batch left a core idle for a quarter of it.
 TEST(CavityKernel, RunsAreCutByAPaceSeenInTwoBatches) {
