@@ -157,13 +157,19 @@ void rounds(DelaunayState& s, const Options& opt, Stats& st) {
 // in curve order, so the slots are already in space order (measured without it, interleaved:
 // 1M 2.43 -> 2.35 s, 4M 10.2 -> 9.7 s, minimums; and no second record buffer).
 void cavity_batches(DelaunayState& s, const Options& opt, Stats& st) {
+  auto count = [&](const CavityBatchStats& cb) {
+    st.cavity_slab += cb.slab;
+    st.cavity_serial += cb.serial;
+    st.cavity_sorted += cb.sorted;
+  };
   auto t0 = Clock::now();
   // The first batch lies in the first tet and its ghosts, which no run of a parallel pass
   // could own: one run holds everything (insert_remaining(), with a mark per tet and a sort
   // of the boundary edges per cavity, took 0.015-0.020 s for 1M uniform points' 1980).
   st.first_batch = s.pending.size();
-  insert_batch_by_cavity(s, nullptr, 1);
+  count(insert_batch_by_cavity(s, nullptr, 1));
   st.seconds_insert += since(t0);
+  check(s, opt, "first cavity batch");
   while (s.active_level > 0) {
     auto ta = Clock::now();
     // The last batch keeps no list or location per point (batches.hpp).
@@ -172,10 +178,7 @@ void cavity_batches(DelaunayState& s, const Options& opt, Stats& st) {
     auto ti = Clock::now();
     RoundStats rs;
     rs.inserted = last ? last->size() : s.pending.size();
-    const CavityBatchStats cb = insert_batch_by_cavity(s, last ? &*last : nullptr);
-    st.cavity_slab += cb.slab;
-    st.cavity_serial += cb.serial;
-    st.cavity_sorted += cb.sorted;
+    count(insert_batch_by_cavity(s, last ? &*last : nullptr));
     st.seconds_insert += since(ti);
     check(s, opt, "cavity batch");
     ++st.rounds;

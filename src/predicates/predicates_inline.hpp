@@ -102,9 +102,8 @@ inline void Predicates::insphere_pair(const double* const t0[4], const double* c
     if (std::fabs(d[k]) > insphere_bound_) [[likely]] {
       detail::bump(detail::Counter::kInsphereStatic);
       out[k] = -detail::sign_of(d[k]);
-    } else {
-      const Sign s = detail::insphere_after_static(t[k][0], t[k][1], t[k][2], t[k][3], e);
-      out[k] = s != Sign::kZero ? s : detail::insphere_perturbed(t[k][0], t[k][1], t[k][2], t[k][3], e);
+    } else {  // the scalar call: its static stage fails on the same bits, then the rest
+      out[k] = insphere(t[k][0], t[k][1], t[k][2], t[k][3], e);
     }
   }
 #else
