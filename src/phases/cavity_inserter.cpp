@@ -24,23 +24,29 @@ constexpr int kOtherTwo[4][4][2] = {
     {{1, 3}, {0, 3}, {0, 0}, {0, 1}},
     {{1, 2}, {0, 2}, {0, 1}, {0, 0}}};
 
-// kFacetEdges[f][j] for the new tet on boundary facet f (its vertex f is the new point):
-// facet g = kFacetVertex[f][j] of it holds the new point and the boundary edge of the two
-// vertices other than f and g, given here as the bit shifts of their ids in made_ids_.
-struct FacetEdge {
-  int g, shift_a, shift_b;
-};
-constexpr std::array<std::array<FacetEdge, 3>, 4> facet_edges() {
-  std::array<std::array<FacetEdge, 3>, 4> t{};
-  for (int f = 0; f < 4; ++f)
-    for (int j = 0; j < 3; ++j) {
-      const int g = kFacetVertex[f][j];
-      t[f][j] = {g, 8 * kOtherTwo[f][g][0], 8 * kOtherTwo[f][g][1]};
-    }
-  return t;
-}
-constexpr auto kFacetEdges = facet_edges();
 
+
+// Boundary vertex x gets a local id 1, 2, ... in its byte of the marks (0 = none yet; only the
+// owning thread ever writes a vertex's byte, as all of a cavity's vertices lie in its share),
+// the infinite vertex in *ghost (not a member: its address would put count in memory). Past kIds - 1 vertices every new one gets kIds - 1 again
+// (count tells). Without a branch (whether x is new to the cavity was a tenth of the
+// mispredictions), on a local object whose count stays in a register (a byte store may alias
+// any member). named gets x always and keeps it only when x is new.
+template <std::uint32_t kIds>
+struct LocalIds {
+  std::uint8_t* mark;
+  VertexId* named;
+  std::uint8_t* ghost;
+  std::uint32_t count = 0;
+  std::uint32_t operator()(VertexId x) {
+    std::uint8_t& id = x == kGhostVertex ? *ghost : mark[x];
+    const std::uint32_t old = id, fresh = std::uint32_t{old == 0};
+    named[std::min(count, kIds - 1)] = x;
+    count += fresh;
+    id = static_cast<std::uint8_t>(old | (std::min(count, kIds - 1) & (0u - fresh)));
+    return id;
+  }
+};
 }  // namespace
 
 SlotBlock take_slots(DelaunayState& s, std::size_t need, std::vector<TetId>& given) {
@@ -219,39 +225,6 @@ void CavityInserter<Share>::unmark() {
   for (std::size_t i = 0; i < n_cav_; ++i) s_.mesh.tet(ref_tet(cav_[i]))[0] = saved_[i];
 }
 
-// Boundary vertex x gets a small local id (its byte in s.vertex_mark, 0 = none; only the
-// owning thread ever writes a vertex's byte, as all of a cavity's vertices lie in its share;
-// the infinite vertex's id is kept per inserter). 0 when there are too many for the table.
-template <class Share>
-std::uint8_t CavityInserter<Share>::number(std::uint8_t* mark, VertexId x) {
-  std::uint8_t& id = x == kGhostVertex ? ghost_id_ : mark[x];
-  // Without a branch (whether x is new to this cavity was a tenth of the mispredictions): x
-  // is written to the list always and kept only when it gets an id.
-  const std::uint32_t old = id, fresh = std::uint32_t{old == 0} & std::uint32_t{n_named_ + 1 < kIds};
-  named_[n_named_] = x;
-  n_named_ += fresh;
-  id = static_cast<std::uint8_t>(old | (n_named_ & (0u - fresh)));
-  return id;
-}
-
-// Each edge of the cavity's boundary is held by exactly two new facets. They meet in a table
-// indexed by the edge's two local ids, which they leave empty again (a hash of the vertex
-// ids cost half of fill(); turning around each edge through the cavity cost more still).
-// Without branches, by masks: which id is the smaller, and whether a facet comes first or
-// second, are coin tosses (they were a third of the kernel's mispredicted branches). The
-// first facet's link is written as kNoFacet; its pair, coming second, overwrites it.
-template <class Share>
-void CavityInserter<Share>::link_pair(FacetRef r, std::uint8_t i, std::uint8_t j) {
-  const std::uint32_t a = i, b = j, lower = a ^ ((a ^ b) & (0u - std::uint32_t{b < a}));
-  FacetRef& e = pairs_[std::size_t{lower} * kIds + (a ^ b ^ lower)];
-  const FacetRef old = e;
-  const std::uint32_t second = 0u - std::uint32_t{old != kNoFacet};  // all ones or zero
-  s_.mesh.link_at((old & second) | (r & ~second)) = r;  // old's link, or r's own ...
-  s_.mesh.link_at(r) = old;                             // ... then overwritten
-  e = r | second;  // kNoFacet is all ones
-  linked_ += second & 1;
-}
-
 // One new tet per boundary facet (the cavity tet behind it with its far vertex replaced by
 // v), linked to the outer neighbour and, across the edges of the boundary, to each other;
 // the cavity's slots are freed only afterwards, for the next insertions.
@@ -259,12 +232,18 @@ template <class Share>
 void CavityInserter<Share>::fill(VertexId v) {
   TetMesh& m = s_.mesh;
   unmark();  // the cavity tets' vertices are read below; they are killed at the end
-  if (make_tets(v)) link_by_ids(n_bnd_);
-  else link_by_sort(n_bnd_);
-  for (std::size_t k = 0; k < n_named_; ++k)
-    if (named_[k] != kGhostVertex) s_.vertex_mark[named_[k]] = 0;
-  n_named_ = 0;
-  ghost_id_ = 0;
+  if (make_tets(v)) {
+    link_by_ids(n_bnd_);
+    for (std::size_t k = 0; k < n_named_; ++k)
+      if (named_[k] != kGhostVertex) s_.vertex_mark[named_[k]] = 0;
+  } else {  // make_tets() left entries in the table that link_by_ids() would have emptied,
+    // and marks of vertices named_ had no room for
+    std::fill(pairs_.begin(), pairs_.end(), kNoFacet);
+    for (std::size_t i = 0; i < n_bnd_; ++i)
+      for (int k = 0; k < 4; ++k)
+        if (const VertexId x = m.vertex(made_[i], k); x != kGhostVertex) s_.vertex_mark[x] = 0;
+    link_by_sort(n_bnd_);
+  }
   for (std::size_t i = 0; i < n_cav_; ++i) {
     const TetId c = ref_tet(cav_[i]);
     m.kill(c);
@@ -274,20 +253,36 @@ void CavityInserter<Share>::fill(VertexId v) {
 }
 
 // The new tets, each linked to its outer neighbour, with the local ids of their boundary
-// vertices (made_ids_); false when the ids ran out.
+// vertices (made_ids_), each new facet through v entered in the edge table; false when the
+// ids ran out.
+//
+// The boundary facets, all outward from the cavity, make a closed oriented surface, so each
+// boundary edge is run through a -> b by one facet and b -> a by the other. The new facet
+// through v and the directed edge a -> b of its boundary facet goes into pairs_[a][b]
+// (link_by_ids() takes its partner from pairs_[b][a]):
+//
+//          c2            boundary facet f of the cavity tet, as kFacetVertex[f] lists it:
+//         /  \           c0 -> c1 -> c2; the new tet's facet opposite c2 holds v, c0, c1
+//       c0 -> c1          and so goes in at [c0][c1] (opposite c0: [c1][c2]; c1: [c2][c0])
+//
+// (the ordered table replaced a symmetric one whose two facets per edge took a compare and
+// two masked stores each; 200K uniform points, 1 thread: instructions 4.79G -> 4.40G, and
+// 4.35G with the ids' count in a register; 1M, 2 threads, 10 interleaved runs: 0.915 of the
+// time.)
 template <class Share>
 bool CavityInserter<Share>::make_tets(VertexId v) {
   TetMesh& m = s_.mesh;
   const std::size_t nb = n_bnd_;
-  bool small = true;
-  made_.resize(nb);
-  made_ids_.resize(nb);
   // Base pointers in locals: the marks are bytes, and a byte store may alias any member, so
   // through s_ and this every access would reload them.
-  std::uint8_t* const mark = s_.vertex_mark.data();
+  std::uint8_t ghost_id = 0;
+  LocalIds<std::uint32_t{kIds}> number{s_.vertex_mark.data(), named_.data(), &ghost_id};
+  made_.resize(nb);
+  made_ids_.resize(nb);
   const FacetRef* const bnd = bnd_.data();
   TetId* const made = made_.data();
   std::uint32_t* const made_ids = made_ids_.data();
+  FacetRef* const pairs = pairs_.data();
   const double* const q = s_.point(v);
   for (std::size_t i = 0; i < nb; ++i) {
     const TetId t = ref_tet(bnd[i]);
@@ -305,34 +300,43 @@ bool CavityInserter<Share>::make_tets(VertexId v) {
     VertexId w[4];
     std::copy_n(m.tet(t), 4, w);
     const FacetRef out = m.neighbor(t, f);
-    std::uint32_t ids = 0;  // the local id of each vertex of the new tet but v, a byte each
-    for (int k : kFacetVertex[f]) {  // (a table, not a test of k == f: that one mispredicts)
-      const std::uint8_t id = number(mark, w[k]);
-      small = small && id != 0;
-      ids |= std::uint32_t{id} << (8 * k);
-    }
+    const int* const c = kFacetVertex[f];
+    const std::uint32_t i0 = number(w[c[0]]), i1 = number(w[c[1]]), i2 = number(w[c[2]]);
     w[f] = v;
     m.set_tet(n, w[0], w[1], w[2], w[3]);
     m.link(make_ref(n, f), out);
+    pairs[i0 * kIds + i1] = make_ref(n, c[2]);
+    pairs[i1 * kIds + i2] = make_ref(n, c[0]);
+    pairs[i2 * kIds + i0] = make_ref(n, c[1]);
     made[i] = n;
-    made_ids[i] = ids;
+    made_ids[i] = i0 | i1 << 8 | i2 << 16;
   }
-  return small;
+  n_named_ = std::min<std::size_t>(number.count, kIds);
+  return number.count < kIds;  // ids 1..count, none given twice
 }
 
-// Pairs the new tets' facets through v across the boundary edges, by the edges' local ids.
+// Links each new facet through v to its partner across the boundary edge (see make_tets()),
+// emptying the table as it reads; an entry found empty is an unpaired facet.
 template <class Share>
 void CavityInserter<Share>::link_by_ids(std::size_t nb) {
-  linked_ = 0;
+  TetMesh& m = s_.mesh;
+  FacetRef* const pairs = pairs_.data();
+  std::uint32_t unpaired = 0;
+  auto take = [&](std::uint32_t a, std::uint32_t b) {
+    const FacetRef r = pairs[b * kIds + a];
+    pairs[b * kIds + a] = kNoFacet;
+    unpaired |= std::uint32_t{r == kNoFacet};
+    return r;
+  };
   for (std::size_t i = 0; i < nb; ++i) {
-    const int f = ref_facet(bnd_[i]);
-    const std::uint32_t ids = made_ids_[i];
-    for (const FacetEdge& e : kFacetEdges[f])  // a table: a test of g == f mispredicts
-      link_pair(make_ref(made_[i], e.g), static_cast<std::uint8_t>(ids >> e.shift_a),
-                static_cast<std::uint8_t>(ids >> e.shift_b));
+    const int* const c = kFacetVertex[ref_facet(bnd_[i])];
+    const std::uint32_t ids = made_ids_[i], i0 = ids & 255, i1 = (ids >> 8) & 255, i2 = ids >> 16;
+    FacetRef* const links = m.neighbors(made_[i]);
+    links[c[2]] = take(i0, i1);
+    links[c[0]] = take(i1, i2);
+    links[c[1]] = take(i2, i0);
   }
-  if (2 * linked_ != 3 * nb)  // an unpaired facet would also be left in the table
-    throw Error(ErrorCode::kInternal, "cavity kernel: the cavity boundary is not closed");
+  if (unpaired != 0) throw Error(ErrorCode::kInternal, "cavity kernel: the cavity boundary is not closed");
 }
 
 // The pairing for a boundary with more vertices than the table has ids (rare: large cavities

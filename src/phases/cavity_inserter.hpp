@@ -128,8 +128,6 @@ class alignas(64) CavityInserter {
   void fill(VertexId v);
   bool make_tets(VertexId v);
   void link_by_ids(std::size_t nb);
-  std::uint8_t number(std::uint8_t* mark, VertexId x);  // 0: no id left
-  void link_pair(FacetRef r, std::uint8_t i, std::uint8_t j);
   void link_by_sort(std::size_t nb);
 
   // Local ids of boundary vertices, 1..kIds-1. 64: a table of 16 KB (with 128, 64 KB, and
@@ -139,9 +137,7 @@ class alignas(64) CavityInserter {
   std::vector<FacetRef> pairs_ = std::vector<FacetRef>(kIds * kIds, kNoFacet);
   std::array<VertexId, kIds> named_;  // the vertices with an id, n_named_ of them
   std::size_t n_named_ = 0;
-  std::vector<std::uint32_t> made_ids_;  // per new tet: its vertices' local ids (bytes; v's is 0)
-  std::uint8_t ghost_id_ = 0;
-  std::size_t linked_ = 0;
+  std::vector<std::uint32_t> made_ids_;  // per new tet: its boundary facet's ids c0, c1, c2 (bytes)
   std::vector<std::pair<std::uint64_t, FacetRef>> edges_;
 
   DelaunayState& s_;

@@ -155,6 +155,32 @@ TEST(Degenerate, CavityKernelCentreOfACosphericalShell) {
   EXPECT_EQ(test::canonical_tets(tri.tets), test::canonical_tets(test::cgal_delaunay(xyz.data(), xyz.size() / 3)));
 }
 
+// The centre of N exactly co-spherical lattice points (x^2+y^2+z^2 = 74, 120 of them), for N
+// on both sides of where its cavity's boundary outgrows the pairing table's ids (71 -> 72 as
+// the points are ordered today): the new facets are paired by directed edges in the table,
+// then by the sort, and the two must agree with CGAL at the edge. (The table once paired by
+// undirected edges; the cap is the same 63 ids.)
+TEST(Degenerate, CavityKernelShellCentreAtTheIdTableEdge) {
+  std::vector<double> shell;
+  for (int x = -8; x <= 8; ++x)
+    for (int y = -8; y <= 8; ++y)
+      for (int z = -8; z <= 8; ++z)
+        if (x * x + y * y + z * z == 74) shell.insert(shell.end(), {double(x), double(y), double(z)});
+  ASSERT_EQ(shell.size(), 3u * 120);
+  std::size_t by_ids = 0, by_sort = 0;
+  for (std::size_t n = 60; n <= 84; ++n) {
+    std::vector<double> xyz(shell.begin(), shell.begin() + 3 * static_cast<std::ptrdiff_t>(n));
+    xyz.insert(xyz.end(), {0.0, 0.0, 0.0});
+    Triangulation tri = run(xyz, 1);
+    expect_verified(xyz, tri);
+    expect_neighbors_consistent(tri);
+    EXPECT_EQ(test::canonical_tets(tri.tets), test::canonical_tets(test::cgal_delaunay(xyz.data(), n + 1))) << n;
+    (tri.stats.cavity_sorted > 0 ? by_sort : by_ids) += 1;
+  }
+  EXPECT_GT(by_ids, 0u);
+  EXPECT_GT(by_sort, 0u);
+}
+
 // Points on a sphere and its centre, which comes late in curve order: every tet of the sphere
 // points has about the sphere as circumsphere, so the centre's cavity is nearly the whole
 // mesh, with more boundary facets than its run (or pass) has slots left. A point refused
