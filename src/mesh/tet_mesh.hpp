@@ -25,6 +25,9 @@
 #include <string>
 #include <utility>
 #include <vector>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace dt3 {
 
@@ -79,6 +82,25 @@ class TetMesh {
   void set_tet(TetId t, VertexId a, VertexId b, VertexId c, VertexId d) {
     VertexId* v = tet(t);
     v[0] = a, v[1] = b, v[2] = c, v[3] = d;
+  }
+  // Tet t as w with w[f] replaced by x, in one 16-byte store: a later 16-byte load of the
+  // record (the cavity kernel's walk and ownership tests) cannot take its value from four
+  // narrower stores still in flight, and waits. (w is read word by word, and the record put
+  // together in a register, for the same reason.)
+  void set_tet_replacing(TetId t, const VertexId* w, int f, VertexId x) {
+#if defined(__SSE2__)
+    alignas(16) static constexpr std::uint32_t kLane[4][4] = {
+        {~0u, 0, 0, 0}, {0, ~0u, 0, 0}, {0, 0, ~0u, 0}, {0, 0, 0, ~0u}};
+    const __m128i lane = _mm_load_si128(reinterpret_cast<const __m128i*>(kLane[f]));
+    auto word = [&](int k) { return static_cast<int>(w[k]); };
+    const __m128i old = _mm_setr_epi32(word(0), word(1), word(2), word(3));
+    const __m128i put = _mm_and_si128(lane, _mm_set1_epi32(static_cast<int>(x)));
+    const __m128i rec = _mm_or_si128(_mm_andnot_si128(lane, old), put);
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(tet(t)), rec);
+#else
+    VertexId* v = tet(t);
+    for (int k = 0; k < 4; ++k) v[k] = k == f ? x : w[k];
+#endif
   }
   // Links facet fa of ta and facet fb of tb to each other.
   void link(TetId ta, int fa, TetId tb, int fb) { link(make_ref(ta, fa), make_ref(tb, fb)); }

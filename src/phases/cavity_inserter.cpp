@@ -9,6 +9,9 @@
 #include "phases/cavity_inserter.hpp"
 
 #include <algorithm>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "dt3/error.hpp"
 #include "phases/conflict.hpp"
@@ -26,12 +29,30 @@ constexpr int kOtherTwo[4][4][2] = {
 
 
 
+// One bit per vertex word of a record that holds a marker (kInCavity, kDeadVertex or the
+// infinite vertex, all >= kInCavity): 0 for a real tet outside the cavity, the usual case.
+// One compare of all four (the four scalar tests were a tenth of grow()'s instructions).
+inline unsigned markers(const VertexId* w) {
+  static_assert(kInCavity < kDeadVertex && kDeadVertex < kGhostVertex);
+#if defined(__SSE2__)
+  // SSE2 compares signed: flip the top bit of both sides for the unsigned order
+  const __m128i top = _mm_set1_epi32(static_cast<int>(0x80000000u));
+  const __m128i x = _mm_xor_si128(_mm_loadu_si128(reinterpret_cast<const __m128i*>(w)), top);
+  const __m128i low = _mm_set1_epi32(static_cast<int>((kInCavity - 1) ^ 0x80000000u));
+  return static_cast<unsigned>(_mm_movemask_ps(_mm_castsi128_ps(_mm_cmpgt_epi32(x, low))));
+#else
+  return unsigned{w[0] >= kInCavity} | unsigned{w[1] >= kInCavity} << 1 |
+         unsigned{w[2] >= kInCavity} << 2 | unsigned{w[3] >= kInCavity} << 3;
+#endif
+}
+
 // Boundary vertex x gets a local id 1, 2, ... in its byte of the marks (0 = none yet; only the
 // owning thread ever writes a vertex's byte, as all of a cavity's vertices lie in its share),
-// the infinite vertex in *ghost (not a member: its address would put count in memory). Past kIds - 1 vertices every new one gets kIds - 1 again
-// (count tells). Without a branch (whether x is new to the cavity was a tenth of the
-// mispredictions), on a local object whose count stays in a register (a byte store may alias
-// any member). named gets x always and keeps it only when x is new.
+// the infinite vertex in *ghost (not a member: its address would put count in memory). Past
+// kIds - 1 vertices every new one gets kIds - 1 again (count tells). Without a branch
+// (whether x is new to the cavity was a tenth of the mispredictions), on a local object whose
+// count stays in a register (a byte store may alias any member). named gets x always and
+// keeps it only when x is new.
 template <std::uint32_t kIds>
 struct LocalIds {
   std::uint8_t* mark;
@@ -132,7 +153,8 @@ TetId CavityInserter<Share>::walk(TetId t, const double* q) const {
 // marked in its own record: its vertex 0 is swapped for kInCavity (kept in saved_), so the
 // test costs no access besides the record that in_conflict() reads anyway (a byte array cost
 // a cache miss of its own; a search of the list, a fifth of this function). Only owned tets
-// are marked, and no other thread reads them (cavity_parallel.cpp); unmark() puts the vertex back.
+// are marked, and no other thread reads them (cavity_parallel.cpp); unmark() puts the vertex
+// back when the insertion fails, while fill() kills the cavity tets marked as they are.
 template <class Share>
 bool CavityInserter<Share>::grow(TetId start, const double* q) {
   TetMesh& m = s_.mesh;
@@ -158,7 +180,8 @@ bool CavityInserter<Share>::grow(TetId start, const double* q) {
   // answer may depend on what joined just before). false: a conflicting tet this thread does
   // not own.
   const double* const pts = s_.pts.data();
-  auto visit = [&](TetId t, const int* fs, int n) {
+  auto visit = [&](std::size_t ci, const int* fs, int n) {
+    const TetId t = ref_tet(cav_[ci]);
     FacetRef r[4];
     int test[4], todo = 0;
     signed char in[4];  // -1 in the cavity already, 0 or 1 tested, 2 a ghost to test in turn
@@ -168,11 +191,11 @@ bool CavityInserter<Share>::grow(TetId start, const double* q) {
       const VertexId* w = m.tet(ref_tet(r[j]));
       if (w[0] == kInCavity) {
         in[j] = -1;
-      } else if ((w[0] == kGhostVertex) | (w[1] == kGhostVertex) | (w[2] == kGhostVertex) | (w[3] == kGhostVertex)) {
-        in[j] = 2;
-      } else {
+      } else if (markers(w) == 0) [[likely]] {
         for (int i = 0; i < 4; ++i) p[todo][i] = point_of(pts, w[i]);
         test[todo++] = j;
+      } else {  // a ghost (a neighbour is never dead)
+        in[j] = 2;
       }
     }
     int k = 0;
@@ -186,7 +209,8 @@ bool CavityInserter<Share>::grow(TetId start, const double* q) {
       if (in[j] < 0) continue;
       const TetId u = ref_tet(r[j]);
       if (in[j] == 2 ? !conflict(u, q) : in[j] == 0) {
-        if (nb == bnd_.size()) bnd_.resize(2 * nb + 64);
+        if (nb == bnd_.size()) bnd_.resize(2 * nb + 64), bnd_v0_.resize(2 * nb + 64);
+        bnd_v0_[nb] = saved_[ci];
         bnd_[nb++] = make_ref(t, fs[j]);
         continue;
       }
@@ -197,9 +221,9 @@ bool CavityInserter<Share>::grow(TetId start, const double* q) {
   };
   static constexpr int kAll[4] = {0, 1, 2, 3};
   add(start, 0);
-  bool ok = visit(start, kAll, 4);
+  bool ok = visit(0, kAll, 4);
   for (std::size_t i = 1; i < nc && ok; ++i)  // the three facets but the back one
-    ok = visit(ref_tet(cav_[i]), kFacetVertex[ref_facet(cav_[i])], 3);
+    ok = visit(i, kFacetVertex[ref_facet(cav_[i])], 3);
   n_cav_ = nc, n_bnd_ = nb;
   if (!ok) unmark();
   return ok;
@@ -231,7 +255,9 @@ void CavityInserter<Share>::unmark() {
 template <class Share>
 void CavityInserter<Share>::fill(VertexId v) {
   TetMesh& m = s_.mesh;
-  unmark();  // the cavity tets' vertices are read below; they are killed at the end
+  // The cavity tets keep their marks (make_tets() takes each one's vertex 0 from bnd_v0_)
+  // until they are killed at the end, but for the check, which reads them whole.
+  if (s_.check_cavities) unmark();
   if (make_tets(v)) {
     link_by_ids(n_bnd_);
     for (std::size_t k = 0; k < n_named_; ++k)
@@ -280,6 +306,7 @@ bool CavityInserter<Share>::make_tets(VertexId v) {
   made_.resize(nb);
   made_ids_.resize(nb);
   const FacetRef* const bnd = bnd_.data();
+  const VertexId* const bnd_v0 = bnd_v0_.data();
   TetId* const made = made_.data();
   std::uint32_t* const made_ids = made_ids_.data();
   FacetRef* const pairs = pairs_.data();
@@ -297,13 +324,16 @@ bool CavityInserter<Share>::make_tets(VertexId v) {
         throw Error(ErrorCode::kInternal, "cavity kernel: a new tet would not be positive");
     }
     const TetId n = take_slot();
-    VertexId w[4];
-    std::copy_n(m.tet(t), 4, w);
+    // t's vertex 0 from bnd_v0_ (its record holds the cavity mark there), the rest word by
+    // word: a 16-byte load of a record with a 4-byte store to it still in flight waits for it.
+    // Not undoing the marks first (a store per cavity tet, then such loads of the same
+    // records): 1M uniform, 2 threads, 12 interleaved runs: 0.977 of the time.
+    const VertexId* const rec = m.tet(t);
+    const VertexId w[4] = {bnd_v0[i], rec[1], rec[2], rec[3]};
     const FacetRef out = m.neighbor(t, f);
     const int* const c = kFacetVertex[f];
     const std::uint32_t i0 = number(w[c[0]]), i1 = number(w[c[1]]), i2 = number(w[c[2]]);
-    w[f] = v;
-    m.set_tet(n, w[0], w[1], w[2], w[3]);
+    m.set_tet_replacing(n, w, f, v);
     m.link(make_ref(n, f), out);
     pairs[i0 * kIds + i1] = make_ref(n, c[2]);
     pairs[i1 * kIds + i2] = make_ref(n, c[0]);
