@@ -27,11 +27,10 @@ constexpr int kOtherTwo[4][4][2] = {
     {{1, 3}, {0, 3}, {0, 0}, {0, 1}},
     {{1, 2}, {0, 2}, {0, 1}, {0, 0}}};
 
-
-
 // One bit per vertex word of a record that holds a marker (kInCavity, kDeadVertex or the
 // infinite vertex, all >= kInCavity): 0 for a real tet outside the cavity, the usual case.
-// One compare of all four (the four scalar tests were a tenth of grow()'s instructions).
+// One compare of all four (the four scalar tests were a tenth of grow()'s instructions; the
+// time did not change, 1M uniform, 2 threads, 12 interleaved runs).
 inline unsigned markers(const VertexId* w) {
   static_assert(kInCavity < kDeadVertex && kDeadVertex < kGhostVertex);
 #if defined(__SSE2__)
@@ -293,7 +292,7 @@ void CavityInserter<Share>::fill(VertexId v) {
 //
 // (the ordered table replaced a symmetric one whose two facets per edge took a compare and
 // two masked stores each; 200K uniform points, 1 thread: instructions 4.79G -> 4.40G, and
-// 4.35G with the ids' count in a register; 1M, 2 threads, 10 interleaved runs: 0.915 of the
+// 4.32G with the ids' count in a register; 1M, 2 threads, 10 interleaved runs: 0.915 of the
 // time.)
 template <class Share>
 bool CavityInserter<Share>::make_tets(VertexId v) {
