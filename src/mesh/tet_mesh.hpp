@@ -84,8 +84,8 @@ class TetMesh {
     v[0] = a, v[1] = b, v[2] = c, v[3] = d;
   }
   // Tet t as w with w[f] replaced by x, in one 16-byte store: a later 16-byte load of the
-  // record (the cavity kernel's walk and ownership tests) cannot take its value from four
-  // narrower stores still in flight, and waits. (w is read word by word, and the record put
+  // record (the cavity kernel's test of a neighbour for markers) cannot take its value from
+  // four narrower stores still in flight, and waits. (w is read word by word, and the record put
   // together in a register, for the same reason.)
   void set_tet_replacing(TetId t, const VertexId* w, int f, VertexId x) {
 #if defined(__SSE2__)

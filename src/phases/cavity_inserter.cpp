@@ -29,8 +29,8 @@ constexpr int kOtherTwo[4][4][2] = {
 
 // One bit per vertex word of a record that holds a marker (kInCavity, kDeadVertex or the
 // infinite vertex, all >= kInCavity): 0 for a real tet outside the cavity, the usual case.
-// One compare of all four (the four scalar tests were a tenth of grow()'s instructions; the
-// time did not change, 1M uniform, 2 threads, 12 interleaved runs).
+// One compare of all four: with the four scalar tests of is_ghost() in its place, 1.016-1.019
+// of the time (1M uniform, 2 threads, 12 interleaved runs).
 inline unsigned markers(const VertexId* w) {
   static_assert(kInCavity < kDeadVertex && kDeadVertex < kGhostVertex);
 #if defined(__SSE2__)
@@ -298,12 +298,12 @@ template <class Share>
 bool CavityInserter<Share>::make_tets(VertexId v) {
   TetMesh& m = s_.mesh;
   const std::size_t nb = n_bnd_;
-  // Base pointers in locals: the marks are bytes, and a byte store may alias any member, so
-  // through s_ and this every access would reload them.
   std::uint8_t ghost_id = 0;
   LocalIds<std::uint32_t{kIds}> number{s_.vertex_mark.data(), named_.data(), &ghost_id};
   made_.resize(nb);
   made_ids_.resize(nb);
+  // Base pointers in locals: the marks are bytes, and a byte store may alias any member, so
+  // through s_ and this every access would reload them.
   const FacetRef* const bnd = bnd_.data();
   const VertexId* const bnd_v0 = bnd_v0_.data();
   TetId* const made = made_.data();

@@ -7,9 +7,6 @@
 #include <cstdint>
 #include <utility>
 #include <vector>
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
 
 #include "phases/state.hpp"
 
@@ -30,20 +27,6 @@ constexpr std::size_t kMargin = 1024;
 struct Range {
   VertexId lo, hi;
   bool has(VertexId v) const { return v == kGhostVertex || (v >= lo && v < hi); }
-  // All four at once: lo <= v < hi is v - lo < hi - lo in unsigned arithmetic (SSE2 compares
-  // signed: the top bits flipped for the unsigned order).
-  bool has_all(const VertexId* v) const {
-#if defined(__SSE2__)
-    const __m128i top = _mm_set1_epi32(static_cast<int>(0x80000000u));
-    const __m128i x = _mm_loadu_si128(reinterpret_cast<const __m128i*>(v));
-    const __m128i d = _mm_xor_si128(_mm_sub_epi32(x, _mm_set1_epi32(static_cast<int>(lo))), top);
-    const __m128i in = _mm_cmplt_epi32(d, _mm_xor_si128(_mm_set1_epi32(static_cast<int>(hi - lo)), top));
-    const __m128i ok = _mm_or_si128(in, _mm_cmpeq_epi32(x, _mm_set1_epi32(static_cast<int>(kGhostVertex))));
-    return _mm_movemask_ps(_mm_castsi128_ps(ok)) == 0xF;
-#else
-    return has(v[0]) && has(v[1]) && has(v[2]) && has(v[3]);
-#endif
-  }
 };
 
 // ... or a slab lo <= x[axis] < hi, for the second pass over the points a run's border
@@ -57,7 +40,6 @@ struct Slab {
     const double x = pts[3 * std::size_t{v} + axis];
     return x >= lo && x < hi;
   }
-  bool has_all(const VertexId* v) const { return has(v[0]) && has(v[1]) && has(v[2]) && has(v[3]); }
 };
 
 // Slots [lo, hi) of a batch's slot sequence: the dead slots it was given, then fresh ones
@@ -97,7 +79,7 @@ class alignas(64) CavityInserter {
 
   bool owns(TetId t) const {
     const VertexId* v = s_.mesh.tet(t);
-    return range_.has_all(v);
+    return range_.has(v[0]) && range_.has(v[1]) && range_.has(v[2]) && range_.has(v[3]);
   }
   // t if it is a live tet this thread owns, else kNoStart: a pass's starts, checked before
   // any thread writes (another may rewrite a tet this one does not own).
