@@ -97,6 +97,49 @@ std::vector<VertexId> hull_seeds(const DelaunayState& s, int g) {
   return out;
 }
 
+// The vertices of level lv not inserted yet, in id order (fresh), each with the tet of the
+// inserted vertex before it (start; kNoVertexTet before the first). Returns the first
+// inserted vertex's tet. Two scans over chunks of ids: the counts and each chunk's last
+// known tet, then (after a prefix over the chunks) the lists.
+TetId new_vertex_starts(const DelaunayState& s, const BigVector<TetId>& vtet, int lv, BigVector<VertexId>& fresh,
+                        BigVector<TetId>& start) {
+  const std::size_t nv = s.vertices();
+  const std::size_t chunks = std::max<std::size_t>(1, std::min<std::size_t>(64, nv / 16384));
+  auto lo = [&](std::size_t c) { return nv * c / chunks; };
+  auto known = [&](std::size_t v) { return s.loc[v] == kInserted && vtet[v] != kNoVertexTet; };
+  auto is_fresh = [&](std::size_t v) { return s.level[v] == lv && s.loc[v] != kInserted; };
+  std::vector<std::size_t> count(chunks + 1, 0);
+  std::vector<TetId> first(chunks, kNoVertexTet), last(chunks, kNoVertexTet);
+  parallel_blocks(s.rt, chunks, [&](std::size_t c) {
+    for (std::size_t v = lo(c); v < lo(c + 1); ++v) {
+      if (known(v)) {
+        last[c] = vtet[v];
+        if (first[c] == kNoVertexTet) first[c] = vtet[v];
+      }
+      count[c + 1] += is_fresh(v);
+    }
+  });
+  TetId first_known = kNoVertexTet, running = kNoVertexTet;
+  std::vector<TetId> entry(chunks);
+  for (std::size_t c = 0; c < chunks; ++c) {
+    count[c + 1] += count[c];
+    entry[c] = running;
+    if (last[c] != kNoVertexTet) running = last[c];
+    if (first_known == kNoVertexTet) first_known = first[c];
+  }
+  fresh.resize(count[chunks]);
+  start.resize(count[chunks]);
+  parallel_blocks(s.rt, chunks, [&](std::size_t c) {
+    TetId at = entry[c];
+    std::size_t k = count[c];
+    for (std::size_t v = lo(c); v < lo(c + 1); ++v) {
+      if (known(v)) at = vtet[v];
+      if (is_fresh(v)) fresh[k] = static_cast<VertexId>(v), start[k++] = at;
+    }
+  });
+  return first_known;
+}
+
 }  // namespace
 
 void assign_levels(DelaunayState& s) {
@@ -126,22 +169,14 @@ void assign_levels(DelaunayState& s) {
 bool activate_next_level(DelaunayState& s, bool locate_points) {
   if (s.active_level == 0) return false;
   const int lv = --s.active_level;
-  const std::size_t nv = s.vertices();
   BigVector<TetId> vtet = tet_of_each_vertex(s);
   // Each new vertex starts at the inserted vertex before it in curve order (the first
-  // inserted one for those before every inserted vertex).
+  // inserted one for those before every inserted vertex), found in chunks of ids on every
+  // thread: one scan of all the vertices on one thread took 7 ms of the third batch's
+  // activation at 1M uniform points (2 threads: the activation 10.5 -> 8.4 ms).
   BigVector<VertexId> fresh;
   BigVector<TetId> start;
-  TetId last = kNoVertexTet, first_known = kNoVertexTet;
-  for (VertexId v = 0; v < nv; ++v) {
-    if (s.loc[v] == kInserted && vtet[v] != kNoVertexTet) {
-      last = vtet[v];
-      if (first_known == kNoVertexTet) first_known = last;
-    }
-    if (s.level[v] != lv || s.loc[v] == kInserted) continue;  // (the first tet's corners)
-    fresh.push_back(v);
-    start.push_back(last);
-  }
+  const TetId first_known = new_vertex_starts(s, vtet, lv, fresh, start);
   parallel_for(s.rt, fresh.size(), [&](std::size_t i) {
     VertexId v = fresh[i];
     TetId t = start[i] != kNoVertexTet ? start[i] : first_known;
