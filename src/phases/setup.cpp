@@ -24,14 +24,12 @@ namespace dt3 {
 
 namespace {
 
-struct Box {
-  double lo[3], hi[3];
-};
+}  // namespace
 
 // Checks every coordinate (first_unsupported_coordinate()) and takes the bounding box, in one
 // pass over chunks of points on every thread (1M uniform points, 2 threads: 2.9 ms; the two
 // scans on one thread took 3.0 + 1.5 ms).
-Box validate(const Runtime& rt, const double* xyz, std::size_t n) {
+Box checked_bounding_box(const Runtime& rt, const double* xyz, std::size_t n) {
   const std::size_t chunks = std::max<std::size_t>(1, std::min<std::size_t>(64, n / 16384));
   auto lo_of = [&](std::size_t c) { return n * c / chunks; };
   std::vector<std::size_t> bad(chunks, SIZE_MAX);
@@ -66,6 +64,8 @@ Box validate(const Runtime& rt, const double* xyz, std::size_t n) {
     for (int k = 0; k < 3; ++k) all.lo[k] = std::min(all.lo[k], box[c].lo[k]), all.hi[k] = std::max(all.hi[k], box[c].hi[k]);
   return all;
 }
+
+namespace {
 
 // Sorts along the Hilbert curve (order/hilbert.hpp), merges exact duplicates (the lowest
 // input index is kept).
@@ -259,7 +259,7 @@ void link_matching(TetMesh& mesh, const TetId* tets, std::size_t k) {
 }
 
 void setup_phase(DelaunayState& s, const double* xyz, std::size_t n, Triangulation& tri) {
-  const Box box = validate(s.rt, xyz, n);
+  const Box box = checked_bounding_box(s.rt, xyz, n);
   if (n > kMaxVertices)
     throw Error(ErrorCode::kResources, "more than " + std::to_string(kMaxVertices) + " points");
   sort_and_merge(s, xyz, n, box, tri);

@@ -86,6 +86,13 @@ struct DelaunayState {
 // Fills s.merged and tri.duplicates.
 void setup_phase(DelaunayState& s, const double* xyz, std::size_t n, Triangulation& tri);
 
+// The input's bounding box, after every coordinate is checked (kInvalidInput naming the first
+// unsupported one, kDegenerate for fewer than 4 points): set-up's first step.
+struct Box {
+  double lo[3], hi[3];
+};
+Box checked_bounding_box(const Runtime& rt, const double* xyz, std::size_t n);
+
 // One insertion round; returns the number of points inserted. The new tets go to `touched`,
 // each with its outer facet (the one the split did not make) as the facet to test.
 std::size_t insertion_round(DelaunayState& s, ActiveSet& touched);

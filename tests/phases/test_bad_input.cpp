@@ -13,6 +13,7 @@
 #include "dt3/generate.hpp"
 #include "dt3/triangulate.hpp"
 #include "dt3/verify.hpp"
+#include "phases/state.hpp"
 #include "support/expect_error.hpp"
 
 namespace dt3 {
@@ -151,6 +152,41 @@ TEST(BadInput, NaNInTheFirstPointIsNamed) {
   std::vector<double> xyz = cube();
   xyz[0] = kNaN;
   expect_refused_points(xyz, ErrorCode::kInvalidInput, {"point 0", "coordinate x", "is NaN"});
+}
+
+// The coordinates are checked in chunks on every thread: the first bad one is named, not the
+// first of whichever chunk finished first, and the bounding box covers every chunk.
+TEST(BadInput, FirstOfSeveralBadCoordinatesInALargeInputIsNamed) {
+  std::vector<double> xyz = generate_points(Distribution::kUniform, 200000, 4);
+  xyz[3 * 190000 + 1] = kNaN;
+  xyz[3 * 150001 + 2] = kInf;
+  xyz[3 * 150001 + 0] = 1e300;
+  for (int threads : {1, 2, 3}) {
+    Options opt;
+    opt.threads = threads;
+    expect_refused_points(xyz, ErrorCode::kInvalidInput,
+                          {"point 150001", "coordinate x", "outside the supported range"}, opt);
+  }
+}
+
+// ... and the bounding box (which the predicates' static filters are scaled to) covers
+// every chunk.
+TEST(BadInput, BoundingBoxOfALargeInputHasExtremesFromEveryChunk) {
+  std::vector<double> xyz = generate_points(Distribution::kUniform, 100000, 6);
+  xyz[3 * 0 + 0] = -2;
+  xyz[3 * 50000 + 1] = 3;
+  xyz.insert(xyz.end(), {-3, 0.5, 0.5, 0.5, -5, 0.5, 0.5, 0.5, 6});
+  for (int threads : {1, 2, 3}) {
+    Runtime rt;
+    rt.threads = threads;
+    const Box b = checked_bounding_box(rt, xyz.data(), xyz.size() / 3);
+    EXPECT_EQ(b.lo[0], -3);
+    EXPECT_EQ(b.lo[1], -5);
+    EXPECT_EQ(b.hi[1], 3);
+    EXPECT_EQ(b.hi[2], 6);
+    EXPECT_GT(b.lo[2], 0);
+    EXPECT_LT(b.hi[0], 1);
+  }
 }
 
 TEST(BadInput, HugeCoordinateIsOutsideTheSupportedRange) {
