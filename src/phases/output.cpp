@@ -4,14 +4,19 @@
 // slot order, skipping ghosts and dead slots), and its four neighbour words go to positions
 // 4 o .. 4 o + 3 of the buffer, which lie below t's own record (8 t .. 8 t + 7). Moving the
 // tets in increasing slot order therefore only ever overwrites records already moved, and
-// the words between 4 o and 8 t are spent.
+// the words between 4 o and 8 t are spent. Threads move chunks of slots taken in order; a
+// chunk's packed words may land on an earlier chunk's records (about half-way down: o(t) is
+// nearly t, and 4 o nearly 8 (t / 2)), so it waits until every such chunk is done.
 #include "phases/output.hpp"
 
 #include <sys/mman.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cstring>
+#include <mutex>
+#include <thread>
 
 #include "mesh/tet_order.hpp"
 #include "parallel/memory.hpp"
@@ -73,15 +78,20 @@ struct Numbering {
   }
 };
 
-// Pass 2 over slots [lo, hi): each real tet's links become output neighbour numbers.
+// Slots [t0, t1), whose tets get output numbers from o on: the vertices to out as input
+// indices, the links as output neighbour numbers packed down to words 4 o .. (all eight
+// words read first: for the first tets the packed words are the record's own).
 template <bool kPopcnt>
-[[gnu::always_inline]] inline void renumber_links(TetMesh& mesh, const Numbering& num, std::size_t lo,
-                                                  std::size_t hi) {
-  for (std::size_t i = lo; i < hi; ++i) {
-    const TetId t = static_cast<TetId>(i);
-    if (!num.real(t)) continue;
-    FacetRef* nb = mesh.neighbors(t);
-    for (int k = 0; k < 4; ++k) nb[k] = num.of<kPopcnt>(ref_tet(nb[k]));
+[[gnu::always_inline]] inline void move_chunk(std::int32_t* w, std::uint32_t* out, const std::uint32_t* orig,
+                                              const Numbering& num, std::size_t t0, std::size_t t1, std::size_t o) {
+  for (std::size_t t = t0; t < t1; ++t) {
+    if (!num.real(static_cast<TetId>(t))) continue;
+    std::int32_t r[8];
+    for (int k = 0; k < 8; ++k) r[k] = w[8 * t + k];
+    for (int k = 0; k < 4; ++k) out[4 * o + k] = orig[static_cast<VertexId>(r[k])];
+    for (int k = 0; k < 4; ++k)
+      w[4 * o + k] = static_cast<std::int32_t>(num.of<kPopcnt>(ref_tet(static_cast<FacetRef>(r[4 + k]))));
+    ++o;
   }
 }
 
@@ -93,9 +103,9 @@ bool have_popcnt() { return __builtin_cpu_supports("popcnt"); }
 bool have_popcnt() { return true; }  // the target has it, or the builtin is the best count there
 #endif
 
-DT3_POPCNT_TARGET void renumber_links_popcnt(TetMesh& mesh, const Numbering& num, std::size_t lo,
-                                             std::size_t hi) {
-  renumber_links<true>(mesh, num, lo, hi);
+DT3_POPCNT_TARGET void move_chunk_popcnt(std::int32_t* w, std::uint32_t* out, const std::uint32_t* orig,
+                                         const Numbering& num, std::size_t t0, std::size_t t1, std::size_t o) {
+  move_chunk<true>(w, out, orig, num, t0, t1, o);
 }
 
 // The input index of each vertex (orig unpacked), in tri.vertex_map's storage: its pages are
@@ -125,6 +135,67 @@ void write_vertex_map(DelaunayState& s, Triangulation& tri) {
   free_vector(s.merged);
 }
 
+// Pass 2 of write_output() over chunks of slots (2 MiB of records), which every thread takes
+// in slot order. tri.tets grows a chunk at a time (so its pages are touched only as it
+// fills), and the records spent, above every packed word taken and below every record not
+// yet read, go back to the kernel as it goes: the output replaces the mesh page for page
+// instead of adding tri.tets to it (1M points: peak 408 -> 357 MB). Pages go back whole
+// (the records sit on huge pages, and cutting one up costs a split: 0.41 s for the pass in
+// 4 KiB steps, 0.05 s in 2 MiB). The links were renumbered in a pass of their own before
+// (0.021 s at 1M uniform points, 2 threads) and the chunks moved on one thread (0.053 s);
+// together on 2 threads, 0.053-0.057 s (the output phase 0.084 -> 0.073 s, medians of 8
+// interleaved runs).
+void move_records(const Runtime& rt, std::vector<std::int32_t>& words, std::vector<std::uint32_t>& tets,
+                  const std::uint32_t* orig, const Numbering& num, std::size_t slots) {
+  constexpr std::size_t kChunk = std::size_t{1} << 16;
+  constexpr std::uintptr_t kPage = std::uintptr_t{2} << 20;
+  const std::size_t chunks = (slots + kChunk - 1) / kChunk;
+  auto first_out = [&](std::size_t c) {  // the output number of chunk c's first tet
+    return std::size_t{num.before[(std::min(slots, c * kChunk) + 63) / 64]};
+  };
+  const bool popcnt = have_popcnt();
+  std::int32_t* const w = words.data();
+  std::uint32_t* const out = tets.data();  // (reserved: it never moves)
+  std::mutex mu;  // over taken, done, prefix's stores, tets' size and the releases
+  std::size_t taken = 0;
+  std::vector<char> done(chunks, 0);
+  std::atomic<std::size_t> prefix{0};  // chunks [0, prefix) are done
+  std::atomic<std::size_t> sized{0};   // tets holds chunks [0, sized)
+  parallel_tasks(rt, rt.threads, [&](int) {
+    for (;;) {
+      std::size_t c;
+      {
+        std::lock_guard<std::mutex> lock(mu);
+        if (taken == chunks) return;
+        c = taken++;
+      }
+      const std::size_t o = first_out(c), o_end = first_out(c + 1);
+      // tets grows in chunk order, each chunk's pages faulted in first on its own thread
+      // (faulted by the resize, in turn, the pass took 0.066-0.072 s)
+      populate_pages(out + 4 * o, 4 * (o_end - o) * sizeof(std::uint32_t));
+      while (sized.load(std::memory_order_acquire) != c) std::this_thread::yield();
+      tets.resize(4 * o_end);
+      sized.store(c + 1, std::memory_order_release);
+      // The chunks whose records words [4 o, 4 o_end) overlap (c's own are moved in order).
+      const std::size_t wait = std::min(c, (4 * o_end + 8 * kChunk - 1) / (8 * kChunk));
+      while (prefix.load(std::memory_order_acquire) < wait) std::this_thread::yield();
+      const std::size_t t0 = c * kChunk, t1 = std::min(slots, t0 + kChunk);
+      if (popcnt) move_chunk_popcnt(w, out, orig, num, t0, t1, o);
+      else move_chunk<false>(w, out, orig, num, t0, t1, o);
+      std::lock_guard<std::mutex> lock(mu);
+      done[c] = 1;
+      std::size_t p = prefix.load(std::memory_order_relaxed);
+      while (p < chunks && done[p]) ++p;
+      prefix.store(p, std::memory_order_release);
+      // Spent: above the packed words of every chunk taken, below the records of every one
+      // not done. (A chunk taken later may pack words there: they fault in again.)
+      const auto lo = (reinterpret_cast<std::uintptr_t>(w + 4 * first_out(taken)) + kPage - 1) & ~(kPage - 1);
+      const auto hi = reinterpret_cast<std::uintptr_t>(w + 8 * std::min(slots, p * kChunk)) & ~(kPage - 1);
+      if (hi > lo) madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_DONTNEED);
+    }
+  });
+}
+
 }  // namespace
 
 void write_output(DelaunayState& s, Triangulation& tri) {
@@ -132,7 +203,7 @@ void write_output(DelaunayState& s, Triangulation& tri) {
   TetMesh& mesh = s.mesh;
   const std::size_t slots = mesh.size();
   // Pass 1: the bitmap of the real tets and the counts before each 64 slots (the records
-  // keep their vertices for pass 3).
+  // keep their vertices for pass 2).
   const std::size_t words64 = (slots + 63) / 64;
   std::vector<std::uint64_t> bits(words64, 0);
   std::vector<std::uint32_t> before(words64 + 1, 0);
@@ -148,44 +219,12 @@ void write_output(DelaunayState& s, Triangulation& tri) {
     before[w + 1] = before[w] + Numbering::bits_set<false>(bits[w]);
   const std::size_t m = before[words64];
   const Numbering num{bits.data(), before.data()};
-  // Pass 2: links become output neighbour numbers.
-  const bool popcnt = have_popcnt();
-  constexpr std::size_t kSlots = 4096;
-  parallel_blocks(s.rt, (slots + kSlots - 1) / kSlots, [&](std::size_t c) {
-    const std::size_t lo = c * kSlots, hi = std::min(slots, lo + kSlots);
-    if (popcnt) renumber_links_popcnt(mesh, num, lo, hi);
-    else renumber_links<false>(mesh, num, lo, hi);
-  });
   const std::uint32_t* orig = unpack_orig(s, tri);
-  // Pass 3, in slot order (see the invariant at the top): the vertices go to tri.tets, grown
-  // chunk by chunk (so its pages are touched only as it fills), and the neighbour words are packed
-  // down in place. The records between the packed words and the current slot are spent:
-  // their pages go back to the kernel as it goes, so the output replaces the mesh page for
-  // page instead of adding tri.tets to it (1M points: peak 408 -> 357 MB).
+  // Pass 2: the vertices go to tri.tets and the links, renumbered, are packed down in place
+  // (move_records()), so the mesh's record buffer becomes tri.neighbors.
   std::vector<std::int32_t> words = mesh.take_records();
   reserve_huge(tri.tets, 4 * m);
-  // Released in whole 2 MiB pages: the records sit on huge pages, and cutting one up costs a
-  // split (measured at 1M points: 0.41 s for the pass with 4 KiB steps, 0.05 s with 2 MiB).
-  const std::uintptr_t page = std::uintptr_t{2} << 20;
-  constexpr std::size_t kChunk = std::size_t{1} << 16;  // slots (2 MiB of records)
-  std::size_t o = 0;
-  std::uint32_t* out = nullptr;
-  for (std::size_t t0 = 0; t0 < slots; t0 += kChunk) {
-    const std::size_t t1 = std::min(slots, t0 + kChunk);
-    tri.tets.resize(4 * std::size_t{before[(t1 + 63) / 64]});  // this chunk's tets (in cache)
-    out = tri.tets.data();
-    std::int32_t* w = words.data();
-    for (std::size_t t = t0; t < t1; ++t) {
-      if (!num.real(static_cast<TetId>(t))) continue;
-      for (int k = 0; k < 4; ++k) out[4 * o + k] = orig[static_cast<VertexId>(w[8 * t + k])];
-      for (int k = 0; k < 4; ++k) w[4 * o + k] = w[8 * t + 4 + k];  // 4 o + 3 < 8 t + 4
-      ++o;
-    }
-    // spent: words [4 o, 8 t1)
-    const auto lo = (reinterpret_cast<std::uintptr_t>(w + 4 * o) + page - 1) & ~(page - 1);
-    const auto hi = reinterpret_cast<std::uintptr_t>(w + 8 * t1) & ~(page - 1);
-    if (hi > lo) madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_DONTNEED);
-  }
+  move_records(s.rt, words, tri.tets, orig, num, slots);
   words.resize(4 * m);
   release_tail(words, 4 * m);
   tri.neighbors = std::move(words);
