@@ -110,14 +110,17 @@ TetId new_vertex_starts(const DelaunayState& s, const BigVector<TetId>& vtet, in
   auto is_fresh = [&](std::size_t v) { return s.level[v] == lv && s.loc[v] != kInserted; };
   std::vector<std::size_t> count(chunks + 1, 0);
   std::vector<TetId> first(chunks, kNoVertexTet), last(chunks, kNoVertexTet);
-  parallel_blocks(s.rt, chunks, [&](std::size_t c) {
+  parallel_blocks(s.rt, chunks, [&](std::size_t c) {  // (in locals: the entries share lines)
+    TetId f = kNoVertexTet, l = kNoVertexTet;
+    std::size_t k = 0;
     for (std::size_t v = lo(c); v < lo(c + 1); ++v) {
       if (known(v)) {
-        last[c] = vtet[v];
-        if (first[c] == kNoVertexTet) first[c] = vtet[v];
+        l = vtet[v];
+        if (f == kNoVertexTet) f = l;
       }
-      count[c + 1] += is_fresh(v);
+      k += is_fresh(v);
     }
+    first[c] = f, last[c] = l, count[c + 1] = k;
   });
   TetId first_known = kNoVertexTet, running = kNoVertexTet;
   std::vector<TetId> entry(chunks);

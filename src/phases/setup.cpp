@@ -22,10 +22,6 @@
 
 namespace dt3 {
 
-namespace {
-
-}  // namespace
-
 // Checks every coordinate (first_unsupported_coordinate()) and takes the bounding box, in one
 // pass over chunks of points on every thread (1M uniform points, 2 threads: 2.9 ms; the two
 // scans on one thread took 3.0 + 1.5 ms).
