@@ -155,7 +155,7 @@ TEST(BadInput, NaNInTheFirstPointIsNamed) {
 }
 
 // The coordinates are checked in chunks on every thread: the first bad one is named, not the
-// first of whichever chunk finished first, and the bounding box covers every chunk.
+// first of whichever chunk finished first ...
 TEST(BadInput, FirstOfSeveralBadCoordinatesInALargeInputIsNamed) {
   std::vector<double> xyz = generate_points(Distribution::kUniform, 200000, 4);
   xyz[3 * 190000 + 1] = kNaN;

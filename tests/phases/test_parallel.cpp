@@ -9,6 +9,7 @@
 #include "dt3/generate.hpp"
 #include "dt3/triangulate.hpp"
 #include "dt3/verify.hpp"
+#include "support/mesh_links.hpp"
 #include "support/test_scale.hpp"
 
 namespace dt3 {
@@ -27,35 +28,9 @@ std::vector<std::uint32_t> tet_set(const Triangulation& tri) {
   return out;
 }
 
-// The output's links: neighbour i of t holds t's facet opposite vertex i and links back to t;
-// -1 on the hull, whose facets are even in number (a closed triangulated surface). The
-// output moves its chunks of slots on every thread, packing the links down over records
-// that earlier chunks may still be reading.
-void expect_links_match_tets(const Triangulation& tri, const std::string& what) {
-  const std::size_t m = tri.size();
-  std::size_t hull = 0;
-  for (std::size_t t = 0; t < m; ++t)
-    for (int i = 0; i < 4; ++i) {
-      const std::int32_t u = tri.neighbors[4 * t + i];
-      if (u < 0) {
-        ++hull;
-        continue;
-      }
-      ASSERT_LT(static_cast<std::size_t>(u), m) << what;
-      int back = -1, shared = 0;
-      for (int j = 0; j < 4; ++j) {
-        if (tri.neighbors[4 * std::size_t(u) + j] == std::int32_t(t)) back = j;
-        for (int k = 0; k < 4; ++k) shared += k != i && tri.tets[4 * t + k] == tri.tets[4 * std::size_t(u) + j];
-      }
-      ASSERT_GE(back, 0) << what << ": tet " << t << " neighbour " << i;
-      ASSERT_EQ(shared, 3) << what << ": tet " << t << " neighbour " << i;
-    }
-  EXPECT_GT(hull, 0u) << what;
-  EXPECT_EQ(hull % 2, 0u) << what;  // a closed triangulated surface has an even number of facets
-}
-
-// Both kernels on 1-4 threads: every result verifies, its links match its tets, and all are
-// the same set of tets.
+// Both kernels on 1-4 threads: every result verifies, its links match its tets (the output
+// moves its chunks of slots on every thread, packing the links down over records that earlier
+// chunks may still be reading), and all are the same set of tets.
 void check_threads(Distribution d, std::size_t n) {
   std::vector<double> xyz = generate_points(d, n, 21);
   std::vector<std::uint32_t> reference;
@@ -71,7 +46,7 @@ void check_threads(Distribution d, std::size_t n) {
       VerifyReport rep = verify_delaunay(xyz.data(), xyz.size() / 3, tri.tets.data(), tri.size(), vo);
       ASSERT_TRUE(rep.ok) << distribution_name(d) << " " << kname << " threads " << threads << ": "
                           << rep.summary();
-      expect_links_match_tets(tri, std::string(distribution_name(d)) + " " + kname + " threads " +
+      test::expect_links_match_tets(tri, std::string(distribution_name(d)) + " " + kname + " threads " +
                                        std::to_string(threads));
       if (reference.empty())
         reference = tet_set(tri);

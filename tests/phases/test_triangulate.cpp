@@ -16,6 +16,7 @@
 #include "phases/output.hpp"
 #include "phases/state.hpp"
 #include "support/cgal_dt.hpp"
+#include "support/mesh_links.hpp"
 #include "support/test_scale.hpp"
 
 namespace dt3 {
@@ -35,18 +36,6 @@ void expect_verified(const std::vector<double>& xyz, const Triangulation& tri) {
   EXPECT_TRUE(rep.ok) << rep.summary() << "\n" << (rep.problems.empty() ? "" : rep.problems[0]);
 }
 
-void expect_neighbors_consistent(const Triangulation& tri) {
-  const std::size_t m = tri.size();
-  for (std::size_t t = 0; t < m; ++t)
-    for (int i = 0; i < 4; ++i) {
-      std::int32_t u = tri.neighbors[4 * t + i];
-      if (u < 0) continue;
-      int back = 0;
-      for (int j = 0; j < 4; ++j) back += tri.neighbors[4 * std::size_t(u) + j] == std::int32_t(t);
-      ASSERT_EQ(back, 1) << "tet " << t << " neighbour " << i;
-    }
-}
-
 struct Case {
   Distribution dist;
   std::size_t n;
@@ -60,7 +49,7 @@ TEST_P(Distributions, VerifiesAndMatchesCgal) {
   std::vector<double> xyz = generate_points(c.dist, n, 7);
   Triangulation tri = run_flip(xyz);  // the paper's kernel; CavityKernel below has the other
   expect_verified(xyz, tri);
-  expect_neighbors_consistent(tri);
+  test::expect_links_match_tets(tri);
   // The perturbation is CGAL's, so the tets agree even on degenerate input (grid).
   std::vector<std::uint32_t> cgal = test::cgal_delaunay(xyz.data(), n);
   EXPECT_EQ(test::canonical_tets(tri.tets), test::canonical_tets(cgal));
@@ -99,7 +88,7 @@ TEST_P(CavityKernel, VerifiesAndMatchesCgal) {
     EXPECT_LT(tri.stats.cavity_serial, tri.stats.cavity_slab / 2);
   }
   expect_verified(xyz, tri);
-  expect_neighbors_consistent(tri);
+  test::expect_links_match_tets(tri);
   EXPECT_EQ(test::canonical_tets(tri.tets), test::canonical_tets(run_flip(xyz).tets));
   if (c.dist != Distribution::kDuplicates)  // (CGAL is given every copy)
     EXPECT_EQ(test::canonical_tets(tri.tets), test::canonical_tets(test::cgal_delaunay(xyz.data(), n)));
@@ -151,7 +140,7 @@ TEST(Degenerate, CavityKernelCentreOfACosphericalShell) {
   Triangulation tri = run(xyz);
   EXPECT_GT(tri.stats.cavity_sorted, 0u);
   expect_verified(xyz, tri);
-  expect_neighbors_consistent(tri);
+  test::expect_links_match_tets(tri);
   EXPECT_EQ(test::canonical_tets(tri.tets), test::canonical_tets(test::cgal_delaunay(xyz.data(), xyz.size() / 3)));
 }
 
@@ -173,7 +162,7 @@ TEST(Degenerate, CavityKernelShellCentreAtTheIdTableEdge) {
     xyz.insert(xyz.end(), {0.0, 0.0, 0.0});
     Triangulation tri = run(xyz, 1);
     expect_verified(xyz, tri);
-    expect_neighbors_consistent(tri);
+    test::expect_links_match_tets(tri);
     EXPECT_EQ(test::canonical_tets(tri.tets), test::canonical_tets(test::cgal_delaunay(xyz.data(), n + 1))) << n;
     (tri.stats.cavity_sorted > 0 ? by_sort : by_ids) += 1;
   }
@@ -200,7 +189,7 @@ TEST(Degenerate, CavityKernelCentreOfASphereOutOfSlots) {
   for (int threads : {1, 2}) {
     Triangulation tri = run(xyz, threads);
     expect_verified(xyz, tri);
-    expect_neighbors_consistent(tri);
+    test::expect_links_match_tets(tri);
     EXPECT_EQ(test::canonical_tets(tri.tets), cgal) << threads << " threads";
   }
 }
@@ -228,7 +217,7 @@ static void run_batches(const std::vector<double>& xyz, int threads, Before&& be
   }
   write_output(s, tri);
   expect_verified(xyz, tri);
-  expect_neighbors_consistent(tri);
+  test::expect_links_match_tets(tri);
   EXPECT_EQ(test::canonical_tets(tri.tets), test::canonical_tets(test::cgal_delaunay(xyz.data(), n)));
 }
 
@@ -360,7 +349,7 @@ TEST(Degenerate, GridCoplanarQuadsFlip44) {
   EXPECT_GT(tri.stats.flips44, 0u);
   EXPECT_LT(tri.stats.nondelaunay_points_after_flip, xyz.size() / 3 / 50);  // < 2%
   expect_verified(xyz, tri);
-  expect_neighbors_consistent(tri);
+  test::expect_links_match_tets(tri);
   EXPECT_EQ(test::canonical_tets(tri.tets),
             test::canonical_tets(test::cgal_delaunay(xyz.data(), xyz.size() / 3)));
 }
@@ -395,7 +384,7 @@ TEST(Batches, SphereShellHullSeedsKeepTheRoundsFew) {
   EXPECT_GT(tri.stats.first_batch, 0u);
   EXPECT_LT(tri.stats.rounds, 40u);
   expect_verified(xyz, tri);
-  expect_neighbors_consistent(tri);
+  test::expect_links_match_tets(tri);
   EXPECT_EQ(test::canonical_tets(tri.tets),
             test::canonical_tets(test::cgal_delaunay(xyz.data(), xyz.size() / 3)));
 }
