@@ -14,6 +14,7 @@
 #include "io/atomic_file.hpp"
 #include "io/formats.hpp"
 #include "io/input_file.hpp"
+#include "parallel/memory.hpp"
 
 namespace dt3::io {
 namespace {
@@ -215,6 +216,9 @@ std::size_t read_growing(InputFile& file, std::vector<T>& dst, std::size_t bytes
   std::size_t done = 0;
   while (done < bytes) {
     step = std::min(bytes - done, std::max(step, kMinStep));
+    // (huge pages, and the 4 KiB ones faulted in by one call: a 24 MB file's first writes
+    // to 4 KiB pages took 0.11 s on the machine measured)
+    reserve_populated(dst, (done + step + sizeof(T) - 1) / sizeof(T));
     dst.resize((done + step + sizeof(T) - 1) / sizeof(T));
     std::size_t got = file.read_up_to(reinterpret_cast<char*>(dst.data()) + done, step);
     done += got;

@@ -51,7 +51,7 @@ void radix_sort(const Runtime& rt, KeyedList& items, int key_bits) {
   const std::uint64_t top_mask = (std::uint64_t{1} << (key_bits - top)) - 1;
   const int chunks = rt.threads <= 1 ? 1 : rt.threads;
   KeyedList other;
-  reserve_huge(other, n);  // fresh 4 KiB pages cost several times the sort itself
+  reserve_scratch(other, n);  // fresh 4 KiB pages cost several times the sort itself
   other.resize(n);  // (uninitialized: the scatter writes all of it)
   std::vector<std::size_t> offset(std::size_t(chunks) * kBuckets);
   auto begin_of = [&](int c) { return n * std::size_t(c) / std::size_t(chunks); };

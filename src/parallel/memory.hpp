@@ -43,6 +43,20 @@ inline void populate_pages(void* p, std::size_t bytes) {
 #endif
 }
 
+// Faults in the parts of [p, p + bytes) outside the whole 2 MiB pages it holds (those the
+// kernel may back with huge pages; they are left to the first write, often on several
+// threads): the 4 KiB pages at its ends, or all of a small array. On the machines measured, a
+// first write to a 4 KiB page cost 9.4 us a page (the trap, in a VM), where faulting them in
+// with one call cost 0.5 us a page. For memory that is written whole soon after.
+inline void populate_small_pages(void* p, std::size_t bytes) {
+  constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
+  const auto a = reinterpret_cast<std::uintptr_t>(p), e = a + bytes;
+  const std::uintptr_t b = (a + kHuge - 1) & ~(kHuge - 1), f = e & ~(kHuge - 1);
+  if (f <= b) return populate_pages(p, bytes);  // no whole huge page inside
+  if (b > a) populate_pages(p, b - a);
+  if (e > f) populate_pages(reinterpret_cast<void*>(f), e - f);
+}
+
 // For an array on huge pages, reserved in [begin, end), that grows from `from` to `to`: the
 // 2 MiB page that `to` falls in is advised to 4 KiB pages, so that only its used part
 // becomes resident (as a huge page it is faulted in whole: 1.7 MB of the peak of 1M points),
@@ -66,6 +80,14 @@ void reserve_huge(std::vector<T, A>& v, std::size_t n) {
   if (n <= v.capacity()) return;
   v.reserve(n);
   advise_huge_pages(v.data(), v.capacity() * sizeof(T));
+}
+
+// Makes room for n elements on huge pages, as reserve_huge(), and faults in the 4 KiB pages
+// of the first n (populate_small_pages()), for an array that is written whole next.
+template <class T, class A>
+void reserve_populated(std::vector<T, A>& v, std::size_t n) {
+  reserve_huge(v, n);
+  if (n > v.size()) populate_small_pages(v.data() + v.size(), (n - v.size()) * sizeof(T));
 }
 
 // Makes room for n elements of a BigVector that is not alive at the peak, in whole 2 MiB

@@ -130,6 +130,7 @@ TetId new_vertex_starts(const DelaunayState& s, const BigVector<TetId>& vtet, in
     if (last[c] != kNoVertexTet) running = last[c];
     if (first_known == kNoVertexTet) first_known = first[c];
   }
+  reserve_scratch(fresh, count[chunks]), reserve_scratch(start, count[chunks]);
   fresh.resize(count[chunks]);
   start.resize(count[chunks]);
   parallel_blocks(s.rt, chunks, [&](std::size_t c) {
@@ -188,7 +189,9 @@ bool activate_next_level(DelaunayState& s, bool locate_points) {
     s.loc[v] = locate(s, &t, 1, s.point(v), &boundary);
     s.nonstrict[v] = boundary;
   });
-  BigVector<VertexId> merged(s.pending.size() + fresh.size());
+  BigVector<VertexId> merged;
+  reserve_populated(merged, s.pending.size() + fresh.size());
+  merged.resize(s.pending.size() + fresh.size());
   std::merge(s.pending.begin(), s.pending.end(), fresh.begin(), fresh.end(), merged.begin());
   s.pending.swap(merged);
   return true;
@@ -197,6 +200,7 @@ bool activate_next_level(DelaunayState& s, bool locate_points) {
 void LastBatch::reset(std::size_t vertices, TetId before_all) {
   vertices_ = vertices, inserted_ = 0, before_all_ = before_all;
   const std::size_t g = (vertices + kGroup - 1) / kGroup;
+  reserve_populated(bits_, g), reserve_populated(start_, g);
   bits_.assign(g, 0);
   start_.assign(g, kNoVertexTet);
   free_before_.clear();
@@ -212,6 +216,7 @@ void LastBatch::add_inserted(VertexId v, TetId t) {
 
 void LastBatch::finish() {
   TetId running = before_all_;
+  reserve_populated(free_before_, start_.size() + 1);
   free_before_.resize(start_.size() + 1);
   free_before_[0] = 0;
   for (std::size_t g = 0; g < start_.size(); ++g) {

@@ -390,7 +390,10 @@ CavityBatchStats insert_batch_by_cavity(DelaunayState& s, LastBatch* last, int m
   const std::vector<double> share = run_shares(s, parts);
   std::vector<std::size_t> b(parts + 1);
   for (int k = 0; k <= parts; ++k) b[k] = std::min(np, static_cast<std::size_t>(double(np) * share[k]));
-  if (s.vertex_mark.size() * 3 < s.pts.size()) s.vertex_mark.assign(s.pts.size() / 3, 0);
+  if (s.vertex_mark.size() * 3 < s.pts.size()) {
+    reserve_populated(s.vertex_mark, s.pts.size() / 3);
+    s.vertex_mark.assign(s.pts.size() / 3, 0);
+  }
   // Each run gets s.cavity_rate slots per point and a margin. Slots given and not used stay
   // dead, faulted in for nothing, so the rate is the last batch's (see the end); a run that
   // runs out leaves its last points to the slab pass, which costs little more.

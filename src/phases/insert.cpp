@@ -51,7 +51,9 @@ TetId DelaunayState::grow(std::size_t k) {
                        mesh.reserved_end());
   // Fault the new records in on every thread first (page zeroing is most of a big growth);
   // resize() then only writes them.
-  if (spare && k >= (std::size_t{1} << 16)) {
+  if (spare && k < (std::size_t{1} << 16)) {  // (one call: 0.5 us a 4 KiB page, a write 9.4)
+    populate_pages(spare, TetMesh::kRecordBytes * k);
+  } else if (spare) {
     constexpr std::uintptr_t kChunk = std::uintptr_t{2} << 20;  // whole huge pages per task
     const auto a = reinterpret_cast<std::uintptr_t>(spare), e = a + TetMesh::kRecordBytes * k;
     const std::uintptr_t base = a & ~(kChunk - 1);

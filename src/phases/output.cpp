@@ -113,7 +113,7 @@ DT3_POPCNT_TARGET void move_chunk_popcnt(std::int32_t* w, std::uint32_t* out, co
 // pages for the lookup alone cost 0.015 s at 1M points; the packed list read directly, 0.04 s).
 // Allocated after the points are freed, so that it adds nothing to the peak.
 const std::uint32_t* unpack_orig(DelaunayState& s, Triangulation& tri) {
-  reserve_huge(tri.vertex_map, s.inputs);
+  reserve_populated(tri.vertex_map, s.inputs);
   tri.vertex_map.resize(s.inputs);
   std::uint32_t* map = tri.vertex_map.data();
   const std::size_t nv = s.orig.size();
@@ -204,9 +204,14 @@ void write_output(DelaunayState& s, Triangulation& tri) {
   const std::size_t slots = mesh.size();
   // Pass 1: the bitmap of the real tets and the counts before each 64 slots (the records
   // keep their vertices for pass 2).
+  // (on whole huge pages: 4 KiB pages were 320 faults at 1M points, 10 us each here, and
+  // the mesh is giving pages back by now, so they add nothing to the peak)
   const std::size_t words64 = (slots + 63) / 64;
-  std::vector<std::uint64_t> bits(words64, 0);
-  std::vector<std::uint32_t> before(words64 + 1, 0);
+  BigVector<std::uint64_t> bits;
+  BigVector<std::uint32_t> before;
+  reserve_scratch(bits, words64), reserve_scratch(before, words64 + 1);
+  bits.assign(words64, 0);
+  before.assign(words64 + 1, 0);
   parallel_for(s.rt, words64, [&](std::size_t w) {
     std::uint64_t b = 0;
     for (std::size_t i = 64 * w; i < std::min(slots, 64 * w + 64); ++i) {

@@ -71,7 +71,7 @@ void sort_and_merge(DelaunayState& s, const double* xyz, std::size_t n, const Bo
   double scale[3];
   for (int k = 0; k < 3; ++k) scale[k] = hi[k] > lo[k] ? 2097151.0 / (hi[k] - lo[k]) : 0.0;
   KeyedList keyed;
-  reserve_huge(keyed, n);
+  reserve_scratch(keyed, n);  // (whole huge pages: a 4 KiB tail page costs 10 us to fault)
   keyed.resize(n);
   parallel_for(s.rt, n, [&](std::size_t i) {
     std::uint32_t c[3];
@@ -103,7 +103,7 @@ void sort_and_merge(DelaunayState& s, const double* xyz, std::size_t n, const Bo
   }
   std::sort(s.merged.begin(), s.merged.end());
   tri.duplicates = n - s.orig.size();
-  reserve_huge(s.pts, 3 * s.orig.size());
+  reserve_populated(s.pts, 3 * s.orig.size());
   s.pts.resize(3 * s.orig.size());  // (uninitialized: filled right below)
   parallel_for(s.rt, s.orig.size(), [&](std::size_t v) {
     for (int k = 0; k < 3; ++k) s.pts[3 * v + k] = xyz[3 * std::size_t{s.orig[v]} + k];
