@@ -130,6 +130,8 @@ TetId new_vertex_starts(const DelaunayState& s, const BigVector<TetId>& vtet, in
     if (last[c] != kNoVertexTet) running = last[c];
     if (first_known == kNoVertexTet) first_known = first[c];
   }
+  // (on whole huge pages: a batch's list in 4 KiB pages was a fault per 4 KiB, 9.4 us each
+  // here, and the lists live only through the activation)
   reserve_scratch(fresh, count[chunks]), reserve_scratch(start, count[chunks]);
   fresh.resize(count[chunks]);
   start.resize(count[chunks]);
