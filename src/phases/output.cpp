@@ -204,8 +204,9 @@ void write_output(DelaunayState& s, Triangulation& tri) {
   const std::size_t slots = mesh.size();
   // Pass 1: the bitmap of the real tets and the counts before each 64 slots (the records
   // keep their vertices for pass 2).
-  // (on whole huge pages: 4 KiB pages were 320 faults at 1M points, 10 us each here, and
-  // the mesh is giving pages back by now, so they add nothing to the peak)
+  // (on whole huge pages: at 1M points they are 1.3 MB, 320 pages of 4 KiB, whose first
+  // writes cost 9.4 us each here; the mesh is giving pages back by now, so they add nothing
+  // to the peak)
   const std::size_t words64 = (slots + 63) / 64;
   BigVector<std::uint64_t> bits;
   BigVector<std::uint32_t> before;

@@ -71,7 +71,7 @@ void sort_and_merge(DelaunayState& s, const double* xyz, std::size_t n, const Bo
   double scale[3];
   for (int k = 0; k < 3; ++k) scale[k] = hi[k] > lo[k] ? 2097151.0 / (hi[k] - lo[k]) : 0.0;
   KeyedList keyed;
-  reserve_scratch(keyed, n);  // (whole huge pages: a 4 KiB tail page costs 10 us to fault)
+  reserve_scratch(keyed, n);  // (whole huge pages: a 4 KiB tail page cost 9.4 us to fault here)
   keyed.resize(n);
   parallel_for(s.rt, n, [&](std::size_t i) {
     std::uint32_t c[3];
