@@ -40,6 +40,10 @@ class FirstException {
   void rethrow() const {
     if (first_) std::rethrow_exception(first_);
   }
+  bool failed() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return first_ != nullptr;
+  }
 
  private:
   std::mutex mutex_;
@@ -92,6 +96,39 @@ void parallel_tasks(const Runtime& rt, int tasks, F&& task) {
   FirstException failure;
 #pragma omp parallel for schedule(static, 1) num_threads(tasks)
   for (int k = 0; k < tasks; ++k) failure.run([&] { task(k); });
+  failure.rethrow();
+}
+
+// Runs first(k) for k < tasks, each on its own thread, then between() on one of them, then
+// second(k) on the same threads as first(k): a thread keeps its task and, unless the kernel
+// moves it, its core, so what first(k) measured of its core's speed holds for second(k) (two
+// parallel_tasks() calls did not: between them the threads often changed cores). With a team
+// short of `tasks` threads (a nested region, a thread limit), all of it on this thread, in
+// that order. Nothing runs after a step that threw.
+template <class F, class G, class H>
+void parallel_two_steps(const Runtime& rt, int tasks, F&& first, G&& between, H&& second) {
+  int team = 1;
+  FirstException failure;
+  if (tasks > 1 && rt.threads > 1) {
+#pragma omp parallel num_threads(tasks)
+    {
+#pragma omp single
+      team = omp_get_num_threads();
+      if (team == tasks) {
+        const int k = omp_get_thread_num();
+        failure.run([&] { first(k); });
+#pragma omp barrier
+#pragma omp single
+        if (!failure.failed()) failure.run([&] { between(); });
+        if (!failure.failed()) failure.run([&] { second(k); });
+      }
+    }
+  }
+  if (team != tasks) {
+    for (int k = 0; k < tasks && !failure.failed(); ++k) failure.run([&] { first(k); });
+    if (!failure.failed()) failure.run([&] { between(); });
+    for (int k = 0; k < tasks && !failure.failed(); ++k) failure.run([&] { second(k); });
+  }
   failure.rethrow();
 }
 

@@ -20,9 +20,12 @@
 // disjoint owned regions at once is the same as inserting them one after the other, so each
 // batch ends exactly Delaunay. The points left are tried again in slabs across the runs'
 // borders (the same rules, with a slab of coordinates for a range of ids), then one by one.
+// The last batch's first pass runs in two steps with ranges of their own (two_step_pass);
+// the argument holds for each, as no thread writes between them.
 #include "phases/cavity_parallel.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <bit>
 #include <chrono>
 #include <cmath>
@@ -34,66 +37,14 @@
 
 namespace dt3 {
 
-// The pace to cut the next batch by, from this batch's (`now`: seconds per point per run) and
-// the batch before's (s.pace_seen): a thread's pace relative to the mean counts only where it
-// was more than 5% off in both batches, on the same side (the one nearer the mean is taken),
-// and only after a batch of kPacedRun points or more in every run. One batch alone misled:
-// at 1M uniform points a thread took 3.42 us a point in the second batch against the other's
-// 2.28, then both 2.11-2.15 in the third, so the cut by the second left one core idle for
-// 0.29 s of its 1.08 (in the same process the first batch had the other thread the slower:
-// 5.47 against 4.97 us). Within 5% the paces are noise (second batches 0-3% apart, the
-// third's runs then 0-4% apart in either direction).
-namespace {
-constexpr std::size_t kPacedRun = 32768, kWitnessRun = 4096;
-constexpr double kPaceNoise = 0.05;
-
-void to_relative(std::vector<double>& p) {
-  double mean = 0;
-  for (double x : p) mean += x / double(p.size());
-  for (double& x : p) x = mean > 0 ? x / mean : 1.0;
-}
-}  // namespace
-
-void next_run_pace(DelaunayState& s, std::vector<double> now, std::size_t fewest) {
-  if (fewest < kWitnessRun) return;
-  std::vector<double> was = std::move(s.pace_seen);
-  s.pace_seen = now;
-  if (fewest < kPacedRun || was.size() != now.size()) return;
-  to_relative(now), to_relative(was);
-  for (std::size_t k = 0; k < now.size(); ++k) {
-    const double a = now[k] - 1, b = was[k] - 1;
-    const bool off = (a > kPaceNoise && b > kPaceNoise) || (a < -kPaceNoise && b < -kPaceNoise);
-    now[k] = off ? 1 + (std::fabs(a) < std::fabs(b) ? a : b) : 1.0;
-  }
-  s.run_pace = std::move(now);
-}
-
 namespace {
 
 using cavity::CavityInserter, cavity::Range, cavity::Slab, cavity::SlotBlock, cavity::take_slots, cavity::topped_up;
 using cavity::kMargin, cavity::kNoStart, cavity::kNoTet;
 
-// Where the runs' shares of a batch end, as fractions (parts + 1 of them, from 0 to 1), in
-// proportion to each thread's speed (s.run_pace). Points cost about the same on either side
-// of a border, but this machine's two cores did not always run at one speed: in some
-// processes, at 1M uniform points, one thread took 2.20-2.25 us a point in every batch and
-// the other 2.65-2.82 (which of them was the slower changed from run to run), so with equal
-// shares one core idled for up to a quarter of the batch. A share is never under 3/4 of the
-// largest. The slab pass's slabs stay even: each takes what its run left of its slots, and
-// slabs cut by the paces left about 1 MB of them dead at 1M points.
-std::vector<double> run_shares(const DelaunayState& s, int parts) {
-  std::vector<double> w(parts, 1.0);
-  if (s.run_pace.size() == static_cast<std::size_t>(parts) &&
-      std::all_of(s.run_pace.begin(), s.run_pace.end(), [](double p) { return p > 0; })) {
-    for (int k = 0; k < parts; ++k) w[k] = 1.0 / s.run_pace[k];
-    const double top = *std::max_element(w.begin(), w.end());
-    for (double& x : w) x = std::max(x, top * 0.75);
-  }
-  std::vector<double> end(parts + 1, 0.0);
-  for (int k = 0; k < parts; ++k) end[k + 1] = end[k] + w[k];
-  for (double& x : end) x /= end[parts];
-  end[parts] = 1.0;
-  return end;
+// The points of run k that end two_step_pass()'s first step when one run has done them.
+std::size_t probe_quota(const std::vector<std::size_t>& b, int k) {
+  return std::max<std::size_t>(1, (b[k + 1] - b[k]) / 8);
 }
 
 // The points a pass left, in id order, each with a start (a tet near it, or kNoStart),
@@ -342,12 +293,15 @@ class BatchPoints {
     }
     // The last batch: run k checks the starts of the groups that begin in its range, and
     // the one it enters with (read first: it may be the run before's to check).
+    // The checked starts go to checked_, not over the groups' own: the two steps of the
+    // last batch's pass (two_step_pass) check them against two sets of ranges.
     entry_.resize(parts);
+    checked_.resize(last_->groups());
     for (int k = 0; k < parts; ++k) entry_[k] = last_->start_of(lo(ins[k]));
     parallel_tasks(s_.rt, parts, [&](int k) {
       entry_[k] = ins[k].owned_start(entry_[k]);
       for (std::size_t g = first_group(ins[k]); g < last_->groups() && g * LastBatch::kGroup < hi(ins[k]); ++g)
-        last_->group_start(g) = ins[k].owned_start(last_->group_start(g));
+        checked_[g] = ins[k].owned_start(last_->group_start(g));
     });
   }
 
@@ -357,12 +311,49 @@ class BatchPoints {
       for (std::size_t i = b[k]; i < b[k + 1]; ++i) f(s_.pending[i], s_.loc[s_.pending[i]]);
       return;
     }
-    TetId start = entry_[k];
-    const VertexId begin = lo(in), end = hi(in);
-    for (VertexId v = begin; v < end; ++v) {
-      if (v % LastBatch::kGroup == 0 && v != begin) start = last_->start_of(v);
-      if (!last_->inserted(v)) f(v, start);
+    std::size_t n = 0;
+    visit_ids(k, in, lo(in), hi(in), f, [] { return true; }, n);
+  }
+
+  // The last batch: f(v, start) for its points left with ids in [from, to) of run k's range,
+  // in order, while go() holds (asked every 64 points); the id it stopped at (`to` at the
+  // end), with the count of points visited in n.
+  template <class F, class Go>
+  VertexId visit_ids(int k, const CavityInserter<Range>& in, VertexId from, VertexId to, F&& f, Go&& go,
+                     std::size_t& n) {
+    const std::size_t g0 = from / LastBatch::kGroup;
+    TetId start = g0 * LastBatch::kGroup >= lo(in) ? checked_[g0] : entry_[k];
+    n = 0;
+    for (VertexId v = from; v < to; ++v) {
+      if (v % LastBatch::kGroup == 0 && v != from) start = checked_[v / LastBatch::kGroup];
+      if (last_->inserted(v)) continue;
+      if ((n & 63) == 63 && !go()) return v;
+      f(v, start);
+      ++n;
     }
+    return to;
+  }
+  // The id of the batch's point i (i = size(): past the last vertex), before a pass.
+  VertexId id_at(std::size_t i) const {
+    return i < size() ? nth(i) : static_cast<VertexId>(s_.vertices());
+  }
+  // The last batch, between passes: the id of the c-th point left from id x on (c = 0: the
+  // first at or after x), or past the last vertex. nth() would count by the groups' counts
+  // of the batch's start, which a pass has changed.
+  VertexId advance(VertexId x, std::size_t c) const {
+    const std::size_t end = s_.vertices();
+    std::size_t g = x / LastBatch::kGroup;
+    std::uint64_t free = g < last_->groups() ? ~last_->word(g) & (~std::uint64_t{0} << (x % LastBatch::kGroup)) : 0;
+    while (g < last_->groups()) {
+      const auto here = static_cast<std::size_t>(std::popcount(free));
+      if (c < here) {
+        for (; c > 0; --c) free &= free - 1;
+        return static_cast<VertexId>(std::min(end, g * LastBatch::kGroup + std::countr_zero(free)));
+      }
+      c -= here;
+      if (++g < last_->groups()) free = ~last_->word(g);
+    }
+    return static_cast<VertexId>(end);
   }
 
  private:
@@ -376,8 +367,115 @@ class BatchPoints {
 
   DelaunayState& s_;
   LastBatch* last_;
-  std::vector<TetId> entry_;
+  std::vector<TetId> entry_, checked_;
 };
+
+// Inserts v from start t, or stops it (left for the slab pass, with the run's hint).
+void insert_or_stop(CavityInserter<Range>& in, LeftPoints& left, VertexId v, TetId t, std::size_t& stopped) {
+  if (in.insert(v, t == kNoStart ? kNoTet : t)) {
+    left.put_in(v);
+  } else {
+    left.stop(v, in.hint == kNoTet ? kNoStart : in.hint, in.range().lo);
+    ++stopped;
+  }
+}
+
+// The slots of `a` (listed into `list`), then those of `b`, a part of a batch's sequence
+// (its listed slots added to the list, its fresh ones kept as a block), as one block.
+SlotBlock joined_slots(const SlotBlock& a, const SlotBlock& b, std::vector<TetId>& list) {
+  const std::size_t listed_hi = std::max(b.lo, std::min(b.hi, b.n_given)), fresh_lo = std::max(b.lo, b.n_given);
+  list.clear();
+  list.reserve(a.size() + (listed_hi - b.lo));
+  a.list_into(list);
+  for (std::size_t j = b.lo; j < listed_hi; ++j) list.push_back(b.at(j));
+  const std::size_t n_fresh = b.hi > fresh_lo ? b.hi - fresh_lo : 0;
+  return {list.data(), list.size(), b.fresh + static_cast<TetId>(fresh_lo - b.n_given), 0, list.size() + n_fresh};
+}
+
+// The last batch's first pass in two steps, for cores that do not run at one speed (see
+// run_shares). Cut by the batch before's paces, the threads had often changed cores since:
+// at 1M uniform points, while one core ran 1.33 times slower than the other, the faster idled
+// for 0.24-0.42 s of the last batch's 1.1 s in 8 of 10 runs (59ebe55).
+//
+// Step one: each run inserts from the middle of its range (away from its borders) until one
+// of them has done an 8th of its points; the others stop at their next check, so no core
+// waits. Step two, on the same threads (parallel_two_steps): what is left is cut again by
+// the paces just measured, and run k takes the points [cut_k, from_k) and [to_k, cut_k+1),
+// in a range of ids of its own, so the runs still meet at one border each:
+//
+//   batch order:  0 ...... from_0 ... to_0 ...... cut_1 ...... from_1 ... to_1 ...... np
+//   step one:              [ run 0 )                             [ run 1 )
+//   step two:     [ run 0 )          [ run 0 ....)[ run 1 ......)         [ run 1 ...)
+//
+// The slots: `all` in order, step one's blocks first (up to first_end), then step two's,
+// each after what its run's step one left. `probe` holds step one's inserters, then step
+// two's (their listed slots in `lists`, the last's top-up in `topped`); b becomes the cuts.
+void two_step_pass(DelaunayState& s, BatchPoints& points, std::vector<CavityInserter<Range>>& probe,
+                   const SlotBlock& all, std::size_t first_end, std::vector<std::size_t>& b,
+                   LeftPoints& left, std::vector<std::size_t>& stopped,
+                   std::vector<std::vector<TetId>>& lists, std::vector<TetId>& topped) {
+  const int parts = static_cast<int>(probe.size());
+  std::vector<std::size_t> from(parts), to(parts);
+  std::vector<VertexId> from_id(parts), end_id(parts), to_id(parts), cut_id(parts + 1, 0);
+  for (int k = 0; k < parts; ++k) {  // before any thread writes: nth() reads the bits
+    from[k] = (b[k] + b[k + 1]) / 2;
+    from_id[k] = points.id_at(from[k]), end_id[k] = points.id_at(b[k + 1]);
+  }
+  std::vector<double> pace(parts, 0.0);
+  std::vector<std::size_t> cut;
+  std::vector<CavityInserter<Range>> ins;
+  std::atomic<bool> enough{false};
+  auto step_one = [&](int k) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::size_t quota = probe_quota(b, k);
+    std::size_t done = 0, n = 0;
+    auto go = [&] {
+      if (done >= quota) enough.store(true, std::memory_order_relaxed);
+      return !enough.load(std::memory_order_relaxed);
+    };
+    to_id[k] = points.visit_ids(k, probe[k], from_id[k], end_id[k],
+        [&](VertexId v, TetId t) { insert_or_stop(probe[k], left, v, t, stopped[k]), ++done; }, go, n);
+    to[k] = from[k] + n;
+    enough.store(true, std::memory_order_relaxed);  // done, or at the end of its range
+    const std::chrono::duration<double> dt = std::chrono::steady_clock::now() - t0;
+    pace[k] = dt.count() / double(std::max<std::size_t>(1, n));
+  };
+  auto between = [&] {
+    cut = balanced_cuts(from, to, relative_paces(pace), points.size());
+    // cut_k+1 lies between to_k and from_k+1, where no point went in: counted from to_k's id
+    for (int k = 0; k < parts; ++k) cut_id[k + 1] = points.advance(to_id[k], cut[k + 1] - to[k]);
+    for (auto& in : probe) in.release_freed(s.free_slots);
+    ins.reserve(parts);
+    lists.assign(parts, {});
+    std::size_t lo = first_end;
+    for (int k = 0; k < parts; ++k) {
+      // Run k's slots: what its first step left (listed), then its part of the rest of
+      // `all`, the last run all that is left of it (topped up if short: it may be, by what
+      // the slab pass would have had of the first step's unused slots).
+      const SlotBlock unused = probe[k].unused_block();
+      const std::size_t rest = (from[k] - cut[k]) + (cut[k + 1] - to[k]);
+      const std::size_t need = static_cast<std::size_t>(s.cavity_rate * double(rest)) + kMargin;
+      SlotBlock part = all;
+      part.lo = std::min(lo, all.hi);
+      part.hi = k + 1 == parts ? all.hi : std::min(all.hi, lo + (need > unused.size() ? need - unused.size() : 0));
+      lo = part.hi;
+      SlotBlock joined = joined_slots(unused, part, lists[k]);
+      if (k + 1 == parts && joined.size() < need) joined = topped_up(s, joined, need, topped);
+      ins.emplace_back(s, Range{cut_id[k], k + 1 == parts ? 0xFFFFFFF0u : cut_id[k + 1]}, joined);
+    }
+    points.check_starts(ins, cut);  // (inside this region: on this thread)
+  };
+  auto step_two = [&](int k) {
+    auto put = [&](VertexId v, TetId t) { insert_or_stop(ins[k], left, v, t, stopped[k]); };
+    auto always = [] { return true; };
+    std::size_t n = 0;
+    points.visit_ids(k, ins[k], cut_id[k], from_id[k], put, always, n);
+    points.visit_ids(k, ins[k], to_id[k], cut_id[k + 1], put, always, n);
+  };
+  parallel_two_steps(s.rt, parts, step_one, between, step_two);
+  b = cut;
+  probe.swap(ins);
+}
 
 }  // namespace
 
@@ -397,12 +495,21 @@ CavityBatchStats insert_batch_by_cavity(DelaunayState& s, LastBatch* last, int m
   // Each run gets s.cavity_rate slots per point and a margin. Slots given and not used stay
   // dead, faulted in for nothing, so the rate is the last batch's (see the end); a run that
   // runs out leaves its last points to the slab pass, which costs little more.
+  // (The two steps of the last batch: the first step's points only; the second's come after.)
+  const bool two_steps = last && parts > 1 && np >= kTwoStepRun * std::size_t(parts);
   const std::size_t live_before = s.mesh.size() - s.free_slots.size();
   std::vector<std::size_t> first(parts + 1, 0);
-  for (int k = 0; k < parts; ++k)
-    first[k + 1] = first[k] + static_cast<std::size_t>(s.cavity_rate * double(b[k + 1] - b[k])) + kMargin;
+  for (int k = 0; k < parts; ++k) {
+    const std::size_t n = two_steps ? probe_quota(b, k) : b[k + 1] - b[k];
+    first[k + 1] = first[k] + static_cast<std::size_t>(s.cavity_rate * double(n)) + kMargin;
+  }
+  // two steps: the second step's slots after the first's, for the rest of the points
+  std::size_t total = first[parts];
+  if (two_steps)
+    for (int k = 0; k < parts; ++k)
+      total += static_cast<std::size_t>(s.cavity_rate * double(b[k + 1] - b[k] - probe_quota(b, k))) + kMargin;
   std::vector<TetId> given;
-  const SlotBlock all_slots = take_slots(s, first[parts], given);
+  const SlotBlock all_slots = take_slots(s, total, given);
   std::vector<CavityInserter<Range>> ins;
   ins.reserve(parts);
   for (int k = 0; k < parts; ++k) {
@@ -416,24 +523,23 @@ CavityBatchStats insert_batch_by_cavity(DelaunayState& s, LastBatch* last, int m
   points.check_starts(ins, b);
   LeftPoints left(s, last);
   std::vector<std::size_t> stopped(parts, 0);
-  std::vector<double> pace(parts, 0.0);
-  parallel_tasks(s.rt, parts, [&](int k) {
-    const auto t0 = std::chrono::steady_clock::now();
-    const VertexId lo = ins[k].range().lo;
-    points.visit(k, ins[k], b, [&](VertexId v, TetId t) {
-      if (ins[k].insert(v, t == kNoStart ? kNoTet : t)) {
-        left.put_in(v);
-      } else {
-        left.stop(v, ins[k].hint == kNoTet ? kNoStart : ins[k].hint, lo);
-        ++stopped[k];
-      }
+  // two steps: the second step's listed slots (and the last run's top-up), through the slab pass
+  std::vector<std::vector<TetId>> lists;
+  std::vector<TetId> topped;
+  if (two_steps) {
+    two_step_pass(s, points, ins, all_slots, first[parts], b, left, stopped, lists, topped);
+  } else {
+    std::vector<double> pace(parts, 0.0);
+    parallel_tasks(s.rt, parts, [&](int k) {
+      const auto t0 = std::chrono::steady_clock::now();
+      points.visit(k, ins[k], b, [&](VertexId v, TetId t) { insert_or_stop(ins[k], left, v, t, stopped[k]); });
+      const std::chrono::duration<double> dt = std::chrono::steady_clock::now() - t0;
+      pace[k] = dt.count() / double(std::max<std::size_t>(1, b[k + 1] - b[k]));
     });
-    const std::chrono::duration<double> dt = std::chrono::steady_clock::now() - t0;
-    pace[k] = dt.count() / double(std::max<std::size_t>(1, b[k + 1] - b[k]));
-  });
-  std::size_t fewest = np;
-  for (int k = 0; k < parts; ++k) fewest = std::min(fewest, b[k + 1] - b[k]);
-  next_run_pace(s, std::move(pace), fewest);
+    std::size_t fewest = np;
+    for (int k = 0; k < parts; ++k) fewest = std::min(fewest, b[k + 1] - b[k]);
+    next_run_pace(s, std::move(pace), fewest);
+  }
   for (std::size_t n : stopped) left.add_count(n);
   CavityBatchStats out;
   for (const auto& in : ins) out.sorted += in.sorted;

@@ -6,3 +6,4 @@ list(APPEND DT3_SOURCES phases/repair.cpp phases/repair_star.cpp phases/repair_s
 list(APPEND DT3_SOURCES phases/memory_budget.cpp phases/output.cpp)
 list(APPEND DT3_SOURCES phases/cavity_parallel.cpp)
 list(APPEND DT3_SOURCES phases/cavity_inserter.cpp)
+list(APPEND DT3_SOURCES phases/cavity_pace.cpp)

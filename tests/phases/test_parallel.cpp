@@ -66,6 +66,29 @@ TEST(Parallel, SphereSameTetsForEveryThreadCount) {
 }
 TEST(Parallel, LatticeSameTetsForEveryThreadCount) { check_threads(Distribution::kLattice, 2744); }
 
+// The last batch in two steps with new ranges for the second (from kTwoStepRun = 32768
+// points a run on: at 100K points the last batch has 87K, so 2 threads take it; 3 do not):
+// the same tets as one thread.
+void check_two_steps(Distribution d) {
+  std::vector<double> xyz = generate_points(d, 100000, 8);
+  std::vector<std::uint32_t> reference;
+  for (int threads : {1, 2}) {
+    Options opt;
+    opt.threads = threads;
+    Triangulation tri = triangulate(xyz.data(), xyz.size() / 3, opt);
+    test::expect_links_match_tets(tri, std::string(distribution_name(d)) + " threads " + std::to_string(threads));
+    if (reference.empty()) {
+      VerifyReport rep = verify_delaunay(xyz.data(), xyz.size() / 3, tri.tets.data(), tri.size());
+      ASSERT_TRUE(rep.ok) << distribution_name(d) << ": " << rep.summary();
+      reference = tet_set(tri);
+    } else {
+      ASSERT_EQ(tet_set(tri), reference) << distribution_name(d) << " threads " << threads;
+    }
+  }
+}
+TEST(Parallel, LastBatchInTwoStepsUniform) { check_two_steps(Distribution::kUniform); }
+TEST(Parallel, LastBatchInTwoStepsGrid) { check_two_steps(Distribution::kGrid); }
+
 }  // namespace
 }  // namespace dt3
 

@@ -267,18 +267,23 @@ TEST(CavityKernel, SlabSlotsAreARunsLeftoverToppedUp) {
 // cut. (A 30^3 lattice had one batch big enough to cut, so the first run was never the slow
 // one there; 40^3 has two.)
 static void uneven_runs(Distribution dist, int threads) {
-  const std::size_t n = dist == Distribution::kLattice ? 64000 : test::scaled(80000, 64000);  // two batches to cut
+  const std::size_t n = 64000;  // two batches to cut, the last under kTwoStepRun a run
   int slow = 0;
   std::size_t uneven = 0;
+  bool last = false;
   run_batches(
       generate_points(dist, n, 3), threads,
       [&](DelaunayState& s, int batch) {
         slow = batch % 2 ? threads - 1 : 0;
         s.run_pace.assign(static_cast<std::size_t>(threads), 1e-6);
         s.run_pace[static_cast<std::size_t>(slow)] = 4e-6;
+        last = s.active_level == 0;
       },
       [&](const CavityBatchStats& b) {
         if (b.run_points.size() != static_cast<std::size_t>(threads)) return;  // a batch too small to cut
+        // (a last batch of kTwoStepRun points a run or more would be cut again by the paces
+        // of its first step: these inputs stay under, so s.run_pace cuts every batch)
+        if (last) EXPECT_LT(b.run_points[0], kTwoStepRun);
         // the slow thread's share is 3/4 of the others' (the floor), never more
         for (int k = 0; k < threads; ++k)
           if (k != slow) EXPECT_LT(b.run_points[slow] * 5, b.run_points[k] * 4) << k;
@@ -330,6 +335,28 @@ TEST(CavityKernel, RunsAreCutByAPaceSeenInTwoBatches) {
   EXPECT_NEAR(s.run_pace[0], 2.0 / 3.0, 1e-9);  // no witness with three runs: kept
   next_run_pace(s, {3.0e-6, 2.0e-6, 1.0e-6}, 40000);  // thread 0 slower now, faster before
   EXPECT_EQ(s.run_pace, (std::vector<double>{1.0, 1.0, 1.0}));
+}
+
+// The last batch's second step (two_step_pass): run k did [from_k, to_k) in the first and
+// takes [cut_k, from_k) and [to_k, cut_k+1) in the second, in proportion to its speed.
+TEST(CavityKernel, LastBatchIsCutAgainByThePacesOfItsFirstStep) {
+  const std::vector<std::size_t> from{250, 750}, to{310, 790};  // 1000 points, 100 done
+  // One speed: 450 points left to each (250 + 200; 50 + 400 of run 1's 510 after cut_1 = 510)
+  EXPECT_EQ(balanced_cuts(from, to, {1.0, 1.0}, 1000), (std::vector<std::size_t>{0, 510, 1000}));
+  // Run 1 a third slower: run 0 takes 900 * 1 / (1 + 0.75) = 514 (3/4 is the floor)
+  EXPECT_EQ(balanced_cuts(from, to, {3.0, 4.0}, 1000), (std::vector<std::size_t>{0, 574, 1000}));
+  // Run 1 twice as fast: its share would be more than 4/3 of run 0's; 3/4 again
+  EXPECT_EQ(balanced_cuts(from, to, {2.0, 1.0}, 1000), (std::vector<std::size_t>{0, 445, 1000}));
+  // The cut stays between what the runs did: never under to_0, never past from_1
+  EXPECT_EQ(balanced_cuts({10, 20}, {20, 30}, {1.0, 1.0}, 1000), (std::vector<std::size_t>{0, 20, 1000}));
+  EXPECT_EQ(balanced_cuts({400, 420}, {410, 1000}, {1.0, 1.0}, 1000), (std::vector<std::size_t>{0, 410, 1000}));
+  // Three runs, one speed: 303 points left each, run 0 [0, 100) + [130, 333), ...
+  EXPECT_EQ(balanced_cuts({100, 400, 800}, {130, 430, 830}, {1.0, 1.0, 1.0}, 1000),
+            (std::vector<std::size_t>{0, 333, 666, 1000}));
+  EXPECT_EQ(relative_paces({2.0e-6, 2.05e-6}), (std::vector<double>{1.0, 1.0}));  // noise
+  const std::vector<double> r = relative_paces({2.0e-6, 3.0e-6});
+  EXPECT_NEAR(r[0], 0.8, 1e-12);
+  EXPECT_NEAR(r[1], 1.2, 1e-12);
 }
 
 TEST(CavityKernel, RunsOutOfSlotsWhenTheRateIsTooLow) { run_out_of_slots(2); }
