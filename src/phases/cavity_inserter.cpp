@@ -95,8 +95,7 @@ SlotBlock topped_up(DelaunayState& s, const SlotBlock& left, std::size_t need, s
   }
   const std::size_t fresh_lo = std::max(left.lo, left.n_given);
   const std::size_t n_fresh = left.hi > fresh_lo ? left.hi - fresh_lo : 0;
-  return {list.data(), list.size(), left.fresh + static_cast<TetId>(fresh_lo - left.n_given), 0,
-          list.size() + n_fresh};
+  return left.fresh_from(fresh_lo - left.n_given, list.data(), list.size(), n_fresh);
 }
 
 template <class Share>

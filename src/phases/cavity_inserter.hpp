@@ -43,15 +43,35 @@ struct Slab {
 };
 
 // Slots [lo, hi) of a batch's slot sequence: the dead slots it was given, then fresh ones
-// from `fresh` on (one contiguous block, so no list of them is ever built).
+// from `fresh` on (one contiguous block, so no list of them is ever built), or n_fresh from
+// `fresh` and the rest from fresh2 on (the last batch's second step: what a run's first
+// step left of its block, then a block of its own; listed, they were 4 bytes a slot alive
+// at the peak, 0.2-0.4 MB at 1M points).
 struct SlotBlock {
+  static constexpr std::size_t kOneRun = ~std::size_t{0};
   const TetId* given;
   std::size_t n_given;
   TetId fresh;
   std::size_t lo, hi;
+  std::size_t n_fresh = kOneRun;
+  TetId fresh2 = 0;
   std::size_t size() const { return hi - lo; }
   TetId at(std::size_t j) const {
-    return j < n_given ? given[j] : fresh + static_cast<TetId>(j - n_given);
+    if (j < n_given) return given[j];
+    const std::size_t f = j - n_given;
+    return f < n_fresh ? fresh + static_cast<TetId>(f) : fresh2 + static_cast<TetId>(f - n_fresh);
+  }
+  // The block of the fresh slots from the f-th fresh one on, after `listed` listed ones.
+  SlotBlock fresh_from(std::size_t f, const TetId* list, std::size_t listed, std::size_t count) const {
+    SlotBlock b{list, listed, 0, 0, listed + count};
+    if (f < n_fresh) {
+      b.fresh = fresh + static_cast<TetId>(f);
+      b.n_fresh = n_fresh == kOneRun ? kOneRun : n_fresh - f;
+      b.fresh2 = fresh2;
+    } else {
+      b.fresh = fresh2 + static_cast<TetId>(f - n_fresh);
+    }
+    return b;
   }
   // Appends the slots to out (which must not hold `given`).
   void list_into(std::vector<TetId>& out) const {

@@ -380,16 +380,27 @@ void insert_or_stop(CavityInserter<Range>& in, LeftPoints& left, VertexId v, Tet
   }
 }
 
-// The slots of `a` (listed into `list`), then those of `b`, a part of a batch's sequence
-// (its listed slots added to the list, its fresh ones kept as a block), as one block.
+// The slots of `a`, then those of `b` (a part of the batch's sequence), as one block: their
+// listed slots in `list`, their fresh ones kept as two runs (a's, if it has a single run).
 SlotBlock joined_slots(const SlotBlock& a, const SlotBlock& b, std::vector<TetId>& list) {
-  const std::size_t listed_hi = std::max(b.lo, std::min(b.hi, b.n_given)), fresh_lo = std::max(b.lo, b.n_given);
+  auto listed_hi = [](const SlotBlock& x) { return std::max(x.lo, std::min(x.hi, x.n_given)); };
+  auto fresh_lo = [](const SlotBlock& x) { return std::max(x.lo, x.n_given); };
   list.clear();
-  list.reserve(a.size() + (listed_hi - b.lo));
-  a.list_into(list);
-  for (std::size_t j = b.lo; j < listed_hi; ++j) list.push_back(b.at(j));
-  const std::size_t n_fresh = b.hi > fresh_lo ? b.hi - fresh_lo : 0;
-  return {list.data(), list.size(), b.fresh + static_cast<TetId>(fresh_lo - b.n_given), 0, list.size() + n_fresh};
+  if (a.n_fresh != SlotBlock::kOneRun) {  // (not from two_step_pass): all of a listed
+    list.reserve(a.size() + (listed_hi(b) - b.lo));
+    a.list_into(list);
+  } else {
+    for (std::size_t j = a.lo; j < listed_hi(a); ++j) list.push_back(a.at(j));
+  }
+  for (std::size_t j = b.lo; j < listed_hi(b); ++j) list.push_back(b.at(j));
+  const std::size_t na = a.n_fresh != SlotBlock::kOneRun || a.hi <= fresh_lo(a) ? 0 : a.hi - fresh_lo(a);
+  const std::size_t nb = b.hi > fresh_lo(b) ? b.hi - fresh_lo(b) : 0;
+  const SlotBlock tail = b.fresh_from(fresh_lo(b) - b.n_given, nullptr, 0, nb);
+  SlotBlock out{list.data(), list.size(), a.fresh + static_cast<TetId>(fresh_lo(a) - a.n_given), 0,
+                list.size() + na + nb};
+  out.n_fresh = na;
+  out.fresh2 = tail.fresh;
+  return out;
 }
 
 // The last batch's first pass in two steps, for cores that do not run at one speed (see
@@ -449,20 +460,33 @@ void two_step_pass(DelaunayState& s, BatchPoints& points, std::vector<CavityInse
     lists.assign(parts, {});
     std::size_t lo = first_end;
     for (int k = 0; k < parts; ++k) {
-      // Run k's slots: what its first step left (listed), then its part of the rest of
-      // `all`, the last run all that is left of it (topped up if short: it may be, by what
-      // the slab pass would have had of the first step's unused slots).
+      // Run k's slots: what its first step left (for the points of its quota it did not
+      // do, and those it stopped, for the slab pass, as a run's leftover always is), then
+      // its part of the rest of `all`, for the batch's rate; the last run is topped up if
+      // that falls short. (Without the quota's share, the last run's top-up came to 15-25K
+      // slots at 1M points, dead at the end.)
       const SlotBlock unused = probe[k].unused_block();
       const std::size_t rest = (from[k] - cut[k]) + (cut[k + 1] - to[k]);
       const std::size_t need = static_cast<std::size_t>(s.cavity_rate * double(rest)) + kMargin;
+      // (the first step's slots for its quota's points not done are in `unused` already)
+      const std::size_t quota = probe_quota(b, k), done = to[k] - from[k];
+      const auto surplus = static_cast<std::size_t>(s.cavity_rate * double(quota > done ? quota - done : 0));
       SlotBlock part = all;
       part.lo = std::min(lo, all.hi);
-      part.hi = k + 1 == parts ? all.hi : std::min(all.hi, lo + (need > unused.size() ? need - unused.size() : 0));
+      part.hi = std::min(all.hi, lo + need - std::min(need, std::min(unused.size(), surplus)));
       lo = part.hi;
       SlotBlock joined = joined_slots(unused, part, lists[k]);
-      if (k + 1 == parts && joined.size() < need) joined = topped_up(s, joined, need, topped);
+      if (k + 1 == parts) {
+        SlotBlock over = all;  // (a few slots at most, when a run did past its quota)
+        over.lo = lo;
+        reserve_more(s.free_slots, over.size());
+        over.list_into(s.free_slots);
+        const std::size_t want = need + unused.size() - std::min(unused.size(), surplus);
+        if (joined.size() < want) joined = topped_up(s, joined, want, topped);
+      }
       ins.emplace_back(s, Range{cut_id[k], k + 1 == parts ? 0xFFFFFFF0u : cut_id[k + 1]}, joined);
     }
+    std::vector<CavityInserter<Range>>().swap(probe);  // (their buffers, not alive at the peak)
     points.check_starts(ins, cut);  // (inside this region: on this thread)
   };
   auto step_two = [&](int k) {

@@ -258,6 +258,15 @@ TEST(CavityKernel, SlabSlotsAreARunsLeftoverToppedUp) {
             (std::vector<TetId>{6, 7, 90, 91, 100, 50, 51, 52, 53, 54}));
   EXPECT_EQ(s.mesh.size(), 101u);  // one fresh slot at the end
   EXPECT_TRUE(s.free_slots.empty());
+
+  // A block of two fresh runs (the last batch's second step: what its first step left, then
+  // a block of its own), here given 5, fresh 20..22 and then 60..63, from its third slot on:
+  cavity::SlotBlock two{given.data(), 1, 20, 2, 8};
+  two.n_fresh = 3, two.fresh2 = 60;
+  EXPECT_EQ(slots(two), (std::vector<TetId>{21, 22, 60, 61, 62, 63}));
+  EXPECT_EQ(slots(cavity::topped_up(s, two, 6, list)), (std::vector<TetId>{21, 22, 60, 61, 62, 63}));
+  two.lo = 5;  // past the first run: the second alone
+  EXPECT_EQ(slots(cavity::topped_up(s, two, 4, list)), (std::vector<TetId>{101, 61, 62, 63}));  // listed first
 }
 
 // The runs of a batch are cut by the threads' paces in an earlier batch (one core of the
