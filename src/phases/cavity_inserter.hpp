@@ -89,6 +89,11 @@ SlotBlock take_slots(DelaunayState& s, std::size_t need, std::vector<TetId>& giv
 // top-up; its fresh part is left's.
 SlotBlock topped_up(DelaunayState& s, const SlotBlock& left, std::size_t need, std::vector<TetId>& list);
 
+// The slots of `a`, then those of `b` (a part of a batch's sequence), as one block: their
+// listed slots in `list` (which must outlive it), their fresh ones kept as two runs (a's, if
+// it has a single run; else all of a is listed).
+SlotBlock joined_slots(const SlotBlock& a, const SlotBlock& b, std::vector<TetId>& list);
+
 // One per thread. Cache-line aligned: its members change at every insertion, and two of them
 // side by side in a vector shared a line (measured: 1M, 2 threads, 2.50 -> 2.15 s insertion).
 template <class Share>

@@ -40,6 +40,7 @@ namespace dt3 {
 namespace {
 
 using cavity::CavityInserter, cavity::Range, cavity::Slab, cavity::SlotBlock, cavity::take_slots, cavity::topped_up;
+using cavity::joined_slots;
 using cavity::kMargin, cavity::kNoStart, cavity::kNoTet;
 
 // The points of run k that end two_step_pass()'s first step when one run has done them.
@@ -380,26 +381,42 @@ void insert_or_stop(CavityInserter<Range>& in, LeftPoints& left, VertexId v, Tet
   }
 }
 
-// The slots of `a`, then those of `b` (a part of the batch's sequence), as one block: their
-// listed slots in `list`, their fresh ones kept as two runs (a's, if it has a single run).
-SlotBlock joined_slots(const SlotBlock& a, const SlotBlock& b, std::vector<TetId>& list) {
-  auto listed_hi = [](const SlotBlock& x) { return std::max(x.lo, std::min(x.hi, x.n_given)); };
-  auto fresh_lo = [](const SlotBlock& x) { return std::max(x.lo, x.n_given); };
-  list.clear();
-  if (a.n_fresh != SlotBlock::kOneRun) {  // (not from two_step_pass): all of a listed
-    list.reserve(a.size() + (listed_hi(b) - b.lo));
-    a.list_into(list);
-  } else {
-    for (std::size_t j = a.lo; j < listed_hi(a); ++j) list.push_back(a.at(j));
+// Step two's slots (two_step_pass): for run k, what its first step left of its block (the
+// slots for the points of its quota it did not do, and for those it stopped, which the slab
+// pass takes over with the rest of a run's leftover), then its part of the rest of `all`
+// (from first_end on) for the batch's rate; the last run is topped up if that falls short,
+// and what `all` has over is listed as dead. (Without the quota's share taken off, the last
+// run's top-up came to 15-25K slots at 1M points, dead at the end.)
+std::vector<SlotBlock> second_step_slots(DelaunayState& s, const std::vector<CavityInserter<Range>>& probe,
+                                         const SlotBlock& all, std::size_t first_end,
+                                         const std::vector<std::size_t>& b, const std::vector<std::size_t>& from,
+                                         const std::vector<std::size_t>& to, const std::vector<std::size_t>& cut,
+                                         std::vector<std::vector<TetId>>& lists, std::vector<TetId>& topped) {
+  const int parts = static_cast<int>(probe.size());
+  std::vector<SlotBlock> out;
+  lists.assign(parts, {});
+  std::size_t lo = first_end;
+  for (int k = 0; k < parts; ++k) {
+    const SlotBlock unused = probe[k].unused_block();
+    const std::size_t rest = (from[k] - cut[k]) + (cut[k + 1] - to[k]);
+    const std::size_t need = static_cast<std::size_t>(s.cavity_rate * double(rest)) + kMargin;
+    const std::size_t quota = probe_quota(b, k), done = to[k] - from[k];
+    const auto surplus = static_cast<std::size_t>(s.cavity_rate * double(quota > done ? quota - done : 0));
+    const std::size_t kept = std::min(unused.size(), surplus);  // of `unused`, for step two's points
+    SlotBlock part = all;
+    part.lo = std::min(lo, all.hi);
+    part.hi = std::min(all.hi, lo + need - std::min(need, kept));
+    lo = part.hi;
+    out.push_back(joined_slots(unused, part, lists[k]));
+    if (k + 1 == parts) {
+      SlotBlock over = all;  // (a few slots at most, when a run did past its quota)
+      over.lo = lo;
+      reserve_more(s.free_slots, over.size());
+      over.list_into(s.free_slots);
+      const std::size_t want = need + unused.size() - kept;
+      if (out.back().size() < want) out.back() = topped_up(s, out.back(), want, topped);
+    }
   }
-  for (std::size_t j = b.lo; j < listed_hi(b); ++j) list.push_back(b.at(j));
-  const std::size_t na = a.n_fresh != SlotBlock::kOneRun || a.hi <= fresh_lo(a) ? 0 : a.hi - fresh_lo(a);
-  const std::size_t nb = b.hi > fresh_lo(b) ? b.hi - fresh_lo(b) : 0;
-  const SlotBlock tail = b.fresh_from(fresh_lo(b) - b.n_given, nullptr, 0, nb);
-  SlotBlock out{list.data(), list.size(), a.fresh + static_cast<TetId>(fresh_lo(a) - a.n_given), 0,
-                list.size() + na + nb};
-  out.n_fresh = na;
-  out.fresh2 = tail.fresh;
   return out;
 }
 
@@ -456,36 +473,10 @@ void two_step_pass(DelaunayState& s, BatchPoints& points, std::vector<CavityInse
     // cut_k+1 lies between to_k and from_k+1, where no point went in: counted from to_k's id
     for (int k = 0; k < parts; ++k) cut_id[k + 1] = points.advance(to_id[k], cut[k + 1] - to[k]);
     for (auto& in : probe) in.release_freed(s.free_slots);
+    const std::vector<SlotBlock> slots = second_step_slots(s, probe, all, first_end, b, from, to, cut, lists, topped);
     ins.reserve(parts);
-    lists.assign(parts, {});
-    std::size_t lo = first_end;
-    for (int k = 0; k < parts; ++k) {
-      // Run k's slots: what its first step left (for the points of its quota it did not
-      // do, and those it stopped, for the slab pass, as a run's leftover always is), then
-      // its part of the rest of `all`, for the batch's rate; the last run is topped up if
-      // that falls short. (Without the quota's share, the last run's top-up came to 15-25K
-      // slots at 1M points, dead at the end.)
-      const SlotBlock unused = probe[k].unused_block();
-      const std::size_t rest = (from[k] - cut[k]) + (cut[k + 1] - to[k]);
-      const std::size_t need = static_cast<std::size_t>(s.cavity_rate * double(rest)) + kMargin;
-      // (the first step's slots for its quota's points not done are in `unused` already)
-      const std::size_t quota = probe_quota(b, k), done = to[k] - from[k];
-      const auto surplus = static_cast<std::size_t>(s.cavity_rate * double(quota > done ? quota - done : 0));
-      SlotBlock part = all;
-      part.lo = std::min(lo, all.hi);
-      part.hi = std::min(all.hi, lo + need - std::min(need, std::min(unused.size(), surplus)));
-      lo = part.hi;
-      SlotBlock joined = joined_slots(unused, part, lists[k]);
-      if (k + 1 == parts) {
-        SlotBlock over = all;  // (a few slots at most, when a run did past its quota)
-        over.lo = lo;
-        reserve_more(s.free_slots, over.size());
-        over.list_into(s.free_slots);
-        const std::size_t want = need + unused.size() - std::min(unused.size(), surplus);
-        if (joined.size() < want) joined = topped_up(s, joined, want, topped);
-      }
-      ins.emplace_back(s, Range{cut_id[k], k + 1 == parts ? 0xFFFFFFF0u : cut_id[k + 1]}, joined);
-    }
+    for (int k = 0; k < parts; ++k)
+      ins.emplace_back(s, Range{cut_id[k], k + 1 == parts ? 0xFFFFFFF0u : cut_id[k + 1]}, slots[k]);
     std::vector<CavityInserter<Range>>().swap(probe);  // (their buffers, not alive at the peak)
     points.check_starts(ins, cut);  // (inside this region: on this thread)
   };

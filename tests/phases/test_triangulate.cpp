@@ -267,6 +267,14 @@ TEST(CavityKernel, SlabSlotsAreARunsLeftoverToppedUp) {
   EXPECT_EQ(slots(cavity::topped_up(s, two, 6, list)), (std::vector<TetId>{21, 22, 60, 61, 62, 63}));
   two.lo = 5;  // past the first run: the second alone
   EXPECT_EQ(slots(cavity::topped_up(s, two, 4, list)), (std::vector<TetId>{101, 61, 62, 63}));  // listed first
+
+  // Such a block is made by joining a first step's leftover (given 6, 7, fresh 50..54 of
+  // `left`) and a part of the sequence (given 5, then fresh 30..), listed slots first:
+  const cavity::SlotBlock seq{given.data(), 1, 30, 0, 4};
+  std::vector<TetId> joined_list;
+  const cavity::SlotBlock joined = cavity::joined_slots(left, seq, joined_list);
+  EXPECT_EQ(slots(joined), (std::vector<TetId>{6, 7, 5, 50, 51, 52, 53, 54, 30, 31, 32}));
+  EXPECT_EQ(joined_list.size(), 3u);  // the fresh slots stay runs
 }
 
 // The runs of a batch are cut by the threads' paces in an earlier batch (one core of the
