@@ -28,7 +28,6 @@
 #include <atomic>
 #include <bit>
 #include <chrono>
-#include <cmath>
 #include <limits>
 #include <optional>
 #include <utility>
