@@ -99,23 +99,18 @@ SlotBlock topped_up(DelaunayState& s, const SlotBlock& left, std::size_t need, s
 }
 
 SlotBlock joined_slots(const SlotBlock& a, const SlotBlock& b, std::vector<TetId>& list) {
+  if (a.n_fresh != SlotBlock::kOneRun || b.n_fresh != SlotBlock::kOneRun)
+    throw Error(ErrorCode::kInternal, "cavity kernel: joining slot blocks of two fresh runs each");
   auto listed_hi = [](const SlotBlock& x) { return std::max(x.lo, std::min(x.hi, x.n_given)); };
   auto fresh_lo = [](const SlotBlock& x) { return std::max(x.lo, x.n_given); };
+  auto first_fresh = [&](const SlotBlock& x) { return x.fresh + static_cast<TetId>(fresh_lo(x) - x.n_given); };
   list.clear();
-  if (a.n_fresh != SlotBlock::kOneRun) {  // a has two runs already: all of it listed
-    list.reserve(a.size() + (listed_hi(b) - b.lo));
-    a.list_into(list);
-  } else {
-    for (std::size_t j = a.lo; j < listed_hi(a); ++j) list.push_back(a.at(j));
-  }
+  for (std::size_t j = a.lo; j < listed_hi(a); ++j) list.push_back(a.at(j));
   for (std::size_t j = b.lo; j < listed_hi(b); ++j) list.push_back(b.at(j));
-  const std::size_t na = a.n_fresh != SlotBlock::kOneRun || a.hi <= fresh_lo(a) ? 0 : a.hi - fresh_lo(a);
-  const std::size_t nb = b.hi > fresh_lo(b) ? b.hi - fresh_lo(b) : 0;
-  const SlotBlock tail = b.fresh_from(fresh_lo(b) - b.n_given, nullptr, 0, nb);
-  SlotBlock out{list.data(), list.size(), a.fresh + static_cast<TetId>(fresh_lo(a) - a.n_given), 0,
-                list.size() + na + nb};
+  const std::size_t na = a.hi - listed_hi(a), nb = b.hi - listed_hi(b);
+  SlotBlock out{list.data(), list.size(), first_fresh(a), 0, list.size() + na + nb};
   out.n_fresh = na;
-  out.fresh2 = tail.fresh;
+  out.fresh2 = first_fresh(b);
   return out;
 }
 

@@ -46,7 +46,7 @@ struct Slab {
 // from `fresh` on (one contiguous block, so no list of them is ever built), or n_fresh from
 // `fresh` and the rest from fresh2 on (the last batch's second step: what a run's first
 // step left of its block, then a block of its own; listed, they were 4 bytes a slot alive
-// at the peak, 0.2-0.4 MB at 1M points).
+// at the peak: 21-52K slots a run at 1M points, 0.2-0.4 MB on two threads).
 struct SlotBlock {
   static constexpr std::size_t kOneRun = ~std::size_t{0};
   const TetId* given;
@@ -89,9 +89,9 @@ SlotBlock take_slots(DelaunayState& s, std::size_t need, std::vector<TetId>& giv
 // top-up; its fresh part is left's.
 SlotBlock topped_up(DelaunayState& s, const SlotBlock& left, std::size_t need, std::vector<TetId>& list);
 
-// The slots of `a`, then those of `b` (a part of a batch's sequence), as one block: their
-// listed slots in `list` (which must outlive it), their fresh ones kept as two runs (a's, if
-// it has a single run; else all of a is listed).
+// The slots of `a`, then those of `b` (each of one fresh run: parts of a batch's sequence),
+// as one block: their listed slots in `list` (which must outlive it), their fresh ones kept
+// as the block's two runs.
 SlotBlock joined_slots(const SlotBlock& a, const SlotBlock& b, std::vector<TetId>& list);
 
 // One per thread. Cache-line aligned: its members change at every insertion, and two of them

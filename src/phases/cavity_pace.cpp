@@ -25,6 +25,17 @@ void to_relative(std::vector<double>& p) {
   for (double& x : p) x = mean > 0 ? x / mean : 1.0;
 }
 
+// A run's share of the work by its pace: 1 / pace, never under 3/4 of the largest (a
+// share cut by one odd measure stays near even); all 1 unless every pace is positive.
+std::vector<double> speed_weights(const std::vector<double>& pace) {
+  std::vector<double> w(pace.size(), 1.0);
+  if (pace.empty() || !std::all_of(pace.begin(), pace.end(), [](double p) { return p > 0; })) return w;
+  for (std::size_t k = 0; k < pace.size(); ++k) w[k] = 1.0 / pace[k];
+  const double top = *std::max_element(w.begin(), w.end());
+  for (double& x : w) x = std::max(x, top * 0.75);
+  return w;
+}
+
 }  // namespace
 
 std::vector<double> relative_paces(std::vector<double> p) {
@@ -56,13 +67,9 @@ void next_run_pace(DelaunayState& s, std::vector<double> now, std::size_t fewest
 // largest. The slab pass's slabs stay even: each takes what its run left of its slots, and
 // slabs cut by the paces left about 1 MB of them dead at 1M points.
 std::vector<double> run_shares(const DelaunayState& s, int parts) {
-  std::vector<double> w(parts, 1.0);
-  if (s.run_pace.size() == static_cast<std::size_t>(parts) &&
-      std::all_of(s.run_pace.begin(), s.run_pace.end(), [](double p) { return p > 0; })) {
-    for (int k = 0; k < parts; ++k) w[k] = 1.0 / s.run_pace[k];
-    const double top = *std::max_element(w.begin(), w.end());
-    for (double& x : w) x = std::max(x, top * 0.75);
-  }
+  const std::vector<double> w = s.run_pace.size() == static_cast<std::size_t>(parts)
+                                    ? speed_weights(s.run_pace)
+                                    : std::vector<double>(parts, 1.0);
   std::vector<double> end(parts + 1, 0.0);
   for (int k = 0; k < parts; ++k) end[k + 1] = end[k] + w[k];
   for (double& x : end) x /= end[parts];
@@ -73,12 +80,7 @@ std::vector<double> run_shares(const DelaunayState& s, int parts) {
 std::vector<std::size_t> balanced_cuts(const std::vector<std::size_t>& from, const std::vector<std::size_t>& to,
                                        const std::vector<double>& pace, std::size_t np) {
   const int parts = static_cast<int>(from.size());
-  std::vector<double> w(parts, 1.0);
-  if (std::all_of(pace.begin(), pace.end(), [](double p) { return p > 0; })) {
-    for (int k = 0; k < parts; ++k) w[k] = 1.0 / pace[k];
-    const double top = *std::max_element(w.begin(), w.end());
-    for (double& x : w) x = std::max(x, top * 0.75);  // as run_shares: never under 3/4
-  }
+  const std::vector<double> w = speed_weights(pace);
   double rest = double(np), sum = 0;
   for (int k = 0; k < parts; ++k) rest -= double(to[k] - from[k]), sum += w[k];
   std::vector<std::size_t> cut(parts + 1, 0);

@@ -275,6 +275,7 @@ TEST(CavityKernel, SlabSlotsAreARunsLeftoverToppedUp) {
   const cavity::SlotBlock joined = cavity::joined_slots(left, seq, joined_list);
   EXPECT_EQ(slots(joined), (std::vector<TetId>{6, 7, 5, 50, 51, 52, 53, 54, 30, 31, 32}));
   EXPECT_EQ(joined_list.size(), 3u);  // the fresh slots stay runs
+  EXPECT_THROW(cavity::joined_slots(two, seq, joined_list), Error);  // two runs already: a bug
 }
 
 // The runs of a batch are cut by the threads' paces in an earlier batch (one core of the
