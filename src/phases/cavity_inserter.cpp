@@ -137,11 +137,16 @@ TetId CavityInserter<Share>::walk(TetId t, const double* q) const {
   const double* pts = s_.pts.data();
   std::uint64_t h = 0x9E3779B97F4A7C15ull ^ t;
   int from = -1;
+  Predicates::Tally tally;  // (counted once at the end: see Predicates::Tally)
+  struct Count {
+    const Predicates::Tally& tally;
+    ~Count() { Predicates::count_static(tally); }
+  } count{tally};
   for (std::uint32_t step = 0; step < (1u << 16); ++step) {
     const int g = m.ghost_slot(t);
     FacetRef next;
     if (g >= 0) {
-      if (orient_replaced(m, pts, s_.pred, t, g, q) == Sign::kPositive) return t;
+      if (orient_replaced(m, pts, s_.pred, t, g, q, tally) == Sign::kPositive) return t;
       next = m.neighbor(t, g);
     } else {
       // The facets in an order that starts at a hashed one; the walk leaves by the first
@@ -149,7 +154,7 @@ TetId CavityInserter<Share>::walk(TetId t, const double* q) const {
       h ^= h << 13, h ^= h >> 7, h ^= h << 17;
       int exit = -1;
       for (int j = 0, i = static_cast<int>(h & 3); j < 4; ++j, i = (i + 1) & 3)
-        if (i != from && orient_replaced(m, pts, s_.pred, t, i, q) == Sign::kNegative) {
+        if (i != from && orient_replaced(m, pts, s_.pred, t, i, q, tally) == Sign::kNegative) {
           exit = i;
           break;
         }
@@ -194,6 +199,7 @@ bool CavityInserter<Share>::grow(TetId start, const double* q) {
   // answer may depend on what joined just before). false: a conflicting tet this thread does
   // not own.
   const double* const pts = s_.pts.data();
+  Predicates::Tally tally;  // (counted once at the end: see Predicates::Tally)
   auto visit = [&](std::size_t ci, const int* fs, int n) {
     const TetId t = ref_tet(cav_[ci]);
     FacetRef r[4];
@@ -215,10 +221,10 @@ bool CavityInserter<Share>::grow(TetId start, const double* q) {
     int k = 0;
     for (; k + 1 < todo; k += 2) {
       Sign o[2];
-      s_.pred.insphere_pair(p[k], p[k + 1], q, o);
+      s_.pred.insphere_pair(p[k], p[k + 1], q, o, tally);
       in[test[k]] = o[0] == Sign::kPositive, in[test[k + 1]] = o[1] == Sign::kPositive;
     }
-    if (k < todo) in[test[k]] = s_.pred.insphere(p[k][0], p[k][1], p[k][2], p[k][3], q) == Sign::kPositive;
+    if (k < todo) in[test[k]] = s_.pred.insphere(p[k][0], p[k][1], p[k][2], p[k][3], q, tally) == Sign::kPositive;
     for (int j = 0; j < n; ++j) {
       if (in[j] < 0) continue;
       const TetId u = ref_tet(r[j]);
@@ -239,6 +245,7 @@ bool CavityInserter<Share>::grow(TetId start, const double* q) {
   for (std::size_t i = 1; i < nc && ok; ++i)  // the three facets but the back one
     ok = visit(i, kFacetVertex[ref_facet(cav_[i])], 3);
   n_cav_ = nc, n_bnd_ = nb;
+  Predicates::count_static(tally);
   if (!ok) unmark();
   return ok;
 }

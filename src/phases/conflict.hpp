@@ -29,7 +29,7 @@ inline const double* point_of(const double* pts, VertexId v) { return pts + 3 * 
 // orient3d of tet t with the vertex in slot i replaced by q (q on the inner side of facet i
 // gives kPositive).
 inline Sign orient_replaced(const TetMesh& mesh, const double* pts, const Predicates& pred,
-                            TetId t, int i, const double* q) {
+                            TetId t, int i, const double* q, Predicates::Tally& tally) {
   // Without a branch (which slot is replaced is a coin toss in a walk): all four looked up,
   // slot i's as vertex 0 (it may be the infinite vertex, with no point), then replaced.
   VertexId w[4];
@@ -37,7 +37,14 @@ inline Sign orient_replaced(const TetMesh& mesh, const double* pts, const Predic
   w[i] = 0;
   const double* p[4] = {point_of(pts, w[0]), point_of(pts, w[1]), point_of(pts, w[2]), point_of(pts, w[3])};
   p[i] = q;
-  return pred.orient3d(p[0], p[1], p[2], p[3]);
+  return pred.orient3d(p[0], p[1], p[2], p[3], tally);
+}
+inline Sign orient_replaced(const TetMesh& mesh, const double* pts, const Predicates& pred,
+                            TetId t, int i, const double* q) {
+  Predicates::Tally tally;
+  const Sign s = orient_replaced(mesh, pts, pred, t, i, q, tally);
+  Predicates::count_static(tally);
+  return s;
 }
 
 DT3_HOT_INLINE bool in_conflict(const TetMesh& mesh, const double* pts, const Predicates& pred, TetId t,

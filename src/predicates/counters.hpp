@@ -44,12 +44,13 @@ inline constinit thread_local ThreadCounters tl_counters = {};
 // Links this thread's block into the registry (once per thread).
 void register_thread_counters() noexcept;
 
-inline void bump(Counter c) noexcept {
+inline void bump_by(Counter c, std::uint64_t n) noexcept {
   ThreadCounters& t = tl_counters;
   if (!t.registered) [[unlikely]]
     register_thread_counters();
   std::atomic<std::uint64_t>& v = t.value[static_cast<int>(c)];
-  v.store(v.load(std::memory_order_relaxed) + 1, std::memory_order_relaxed);
+  v.store(v.load(std::memory_order_relaxed) + n, std::memory_order_relaxed);
 }
+inline void bump(Counter c) noexcept { bump_by(c, 1); }
 
 }  // namespace dt3::detail

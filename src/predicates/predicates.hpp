@@ -92,6 +92,26 @@ class Predicates {
   void insphere_pair(const double* const t0[4], const double* const t1[4], const double* e,
                      Sign out[2]) const noexcept;
 
+  // The same, with the static filter's decisions added to `tally` instead of the thread's
+  // counters; the caller counts them (count_static()) once for many calls, as the cavity
+  // kernel's walk and cavity search do. A count per call is a load and a store of one word
+  // in thread-local storage, 60 of them per inserted point: counted once per search instead,
+  // 200K uniform points on 1 thread took 0.8% fewer instructions, and 1M (2 threads, 24
+  // interleaved runs) 0.994 of the insertion time, 400K (1 thread, pinned; 10 runs, twice)
+  // 0.994 and 0.995. The other stages count as always.
+  struct Tally {
+    std::uint64_t orient = 0, insphere = 0;
+  };
+  Sign orient3d(const double* a, const double* b, const double* c, const double* d, Tally& tally) const noexcept;
+  Sign insphere_exact(const double* a, const double* b, const double* c, const double* d, const double* e,
+                      Tally& tally) const noexcept;
+  Sign insphere(const double* a, const double* b, const double* c, const double* d, const double* e,
+                Tally& tally) const noexcept;
+  void insphere_pair(const double* const t0[4], const double* const t1[4], const double* e, Sign out[2],
+                     Tally& tally) const noexcept;
+  // Adds a tally to the thread's counts.
+  static void count_static(const Tally& tally) noexcept;
+
  private:
   double orient_bound_;
   double insphere_bound_;

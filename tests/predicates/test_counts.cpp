@@ -50,6 +50,37 @@ TEST(PredicateCounts, EachStageIsCounted) {
   EXPECT_EQ(k.orient_exact, 1u);
 }
 
+// The tallied calls leave the static filter's decisions in the tally until count_static(),
+// and count the other stages at once, as the plain calls do.
+TEST(PredicateCounts, TalliedStaticDecisionsWaitForCountStatic) {
+  const double lo[3] = {0, 0, 0}, hi[3] = {1, 1, 1};
+  Predicates pred(lo, hi);
+  const double o[3] = {0, 0, 0}, x[3] = {1, 0, 0}, y[3] = {0, 1, 0}, z[3] = {0, 0, 1};
+  const double in[3] = {0.25, 0.25, 0.25}, out[3] = {2, 2, 2}, xyz[3] = {1, 1, 1};
+  reset_predicate_counts();
+  Predicates::Tally tally;
+  EXPECT_EQ(pred.orient3d(o, x, y, z, tally), Sign::kPositive);
+  EXPECT_EQ(pred.insphere(o, x, y, z, in, tally), Sign::kPositive);
+  const double* t0[4] = {o, x, y, z};
+  const double* t1[4] = {o, x, y, z};
+  Sign two[2];
+  pred.insphere_pair(t0, t1, out, two, tally);
+  EXPECT_EQ(two[0], Sign::kNegative);
+  EXPECT_EQ(two[1], Sign::kNegative);
+  EXPECT_EQ(pred.insphere(o, x, y, z, xyz, tally), Sign::kNegative);  // exact zero, perturbed
+  EXPECT_EQ(tally.orient, 1u);
+  EXPECT_EQ(tally.insphere, 3u);
+  PredicateCounts k = predicate_counts();
+  EXPECT_EQ(k.orient_static, 0u);
+  EXPECT_EQ(k.insphere_static, 0u);
+  EXPECT_EQ(k.insphere_exact, 1u);
+  EXPECT_EQ(k.insphere_perturbed, 1u);
+  Predicates::count_static(tally);
+  k = predicate_counts();
+  EXPECT_EQ(k.orient_static, 1u);
+  EXPECT_EQ(k.insphere_static, 3u);
+}
+
 TEST(PredicateCounts, SumsOverExitedThreads) {
   reset_predicate_counts();
   std::vector<std::thread> threads;
