@@ -19,7 +19,8 @@
 // and leaves the point for a later pass, having written nothing. Inserting two points in
 // disjoint owned regions at once is the same as inserting them one after the other, so each
 // batch ends exactly Delaunay. The points left are tried again in slabs across the runs'
-// borders (the same rules, with a slab of coordinates for a range of ids), then one by one.
+// borders (the same rules, with a slab of coordinates for a range of ids), in the last batch
+// again in slabs across the first slabs' borders, then one by one.
 // The last batch's first pass runs in two steps with ranges of their own (two_step_pass);
 // the argument holds for each, as no thread writes between them.
 #include "phases/cavity_parallel.hpp"
@@ -151,14 +152,14 @@ struct SpareSlots {
 // The second pass: the points a run's border stopped lie along that border. Slabs across
 // it (cut at quantiles of the points' coordinate along their widest axis) insert most of them
 // in parallel; only those near where a slab border crosses a run border are left.
-// Slab k's slots are what run k left of its block (the slots of its stopped points, roughly),
-// so they need no list (a list of them and its copy for the slabs were 3 MB of the peak at
+// Slab k's slots are blocks[k], what run k left of its block (the slots of its stopped
+// points, roughly; for a second slab pass, what slab k of the first left), so they need no list (a list of them and its copy for the slabs were 3 MB of the peak at
 // 1M points), topped up where the run used more per point than the batch's rate (without,
 // a sphere shell's serial pass took 5742 points instead of 2039). A slab that runs short
 // leaves its last points to the serial pass.
-void slab_pass(DelaunayState& s, const std::vector<CavityInserter<Range>>& runs, LeftPoints& left,
-               SpareSlots& spare, CavityBatchStats& out) {
-  const int parts = static_cast<int>(runs.size());
+void slab_pass(DelaunayState& s, const std::vector<SlotBlock>& blocks, LeftPoints& left, SpareSlots& spare,
+               CavityBatchStats& out) {
+  const int parts = static_cast<int>(blocks.size());
   const std::size_t m = left.size();
   double lo[3], hi[3];
   for (int a = 0; a < 3; ++a) lo[a] = std::numeric_limits<double>::infinity(), hi[a] = -lo[a];
@@ -200,9 +201,8 @@ void slab_pass(DelaunayState& s, const std::vector<CavityInserter<Range>>& runs,
   std::vector<std::vector<TetId>> lists(parts);
   ins.reserve(parts);
   for (int k = 0; k < parts; ++k) {
-    runs[k].release_freed(s.free_slots);
     const auto need = static_cast<std::size_t>(s.cavity_rate * double(count[k])) + kMargin;
-    ins.emplace_back(s, Slab{s.pts.data(), axis, cut[k], cut[k + 1]}, topped_up(s, runs[k].unused_block(), need, lists[k]));
+    ins.emplace_back(s, Slab{s.pts.data(), axis, cut[k], cut[k + 1]}, topped_up(s, blocks[k], need, lists[k]));
   }
   // The start tets are checked before any thread writes, as in the first pass. Each slab's
   // thread goes through all the points for its own (the slab first: whether another slab's
@@ -227,6 +227,35 @@ void slab_pass(DelaunayState& s, const std::vector<CavityInserter<Range>>& runs,
   }
   spare.lists = std::move(lists);  // the blocks' listed parts stay where they are
   for (std::size_t d : done) left.sub_count(d);
+}
+
+// The points the first pass stopped, in slabs across the runs' borders (slab_pass), which
+// take over the runs' slots; what the slabs leave goes to `spare` for the serial pass.
+void slab_passes(DelaunayState& s, const std::vector<CavityInserter<Range>>& ins, bool last, LeftPoints& left,
+                 SpareSlots& spare, CavityBatchStats& out) {
+  const int parts = static_cast<int>(ins.size());
+  if (parts < 2 || parts >= 0xFFFF || left.size() < 64 * std::size_t(parts)) {  // (slab ids are 16 bits)
+    for (const auto& in : ins) in.release(s.free_slots);
+    return;
+  }
+  out.slab = left.size();
+  std::vector<SlotBlock> blocks;
+  for (const auto& in : ins) in.release_freed(s.free_slots), blocks.push_back(in.unused_block());
+  slab_pass(s, blocks, left, spare, out);
+  // The points it left lie where a slab border crosses a run border, along a line: a second
+  // slab pass across that line (the widest axis of what is left) takes most of them in
+  // parallel, on the first's unused blocks (whose lists must live through it). 1M points, 2
+  // threads, points left to serial passes (all batches): uniform 4728 -> 2244, Gaussian
+  // 10104 -> 3545, ball 8077 -> 3151, grid 5046 -> 2361, sphere 2571 -> 1398; the last
+  // batch's slab and serial passes, uniform: 0.117 -> 0.105 s (means of 5 runs, trace
+  // builds). Not for the batches before, whose slab passes go through the whole pending list
+  // each time: there the second one took 10 ms where the serial pass took 5.
+  if (last && left.size() >= 64 * std::size_t(parts)) {
+    out.slab_again = left.size();
+    SpareSlots before = std::move(spare);
+    spare = SpareSlots{};
+    slab_pass(s, before.blocks, left, spare, out);
+  }
 }
 
 // The last pass: the points left go in one by one, one range holding everything, from their
@@ -559,12 +588,7 @@ CavityBatchStats insert_batch_by_cavity(DelaunayState& s, LastBatch* last, int m
   for (const auto& in : ins) out.sorted += in.sorted;
   for (int k = 0; k < parts; ++k) out.run_points.push_back(b[k + 1] - b[k]);
   SpareSlots spare;
-  if (parts > 1 && parts < 0xFFFF && left.size() >= 64 * std::size_t(parts)) {  // (slab ids are 16 bits)
-    out.slab = left.size();
-    slab_pass(s, ins, left, spare, out);  // it takes over the runs' slots
-  } else {
-    for (const auto& in : ins) in.release(s.free_slots);
-  }
+  slab_passes(s, ins, last != nullptr, left, spare, out);
   out.serial = left.size();
   if (!left.empty()) serial_pass(s, ins[0].hint, left, spare, out);
   spare.release_rest(s.free_slots);

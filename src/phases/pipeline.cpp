@@ -159,6 +159,7 @@ void rounds(DelaunayState& s, const Options& opt, Stats& st) {
 void cavity_batches(DelaunayState& s, const Options& opt, Stats& st) {
   auto count = [&](const CavityBatchStats& cb) {
     st.cavity_slab += cb.slab;
+    st.cavity_slab_again += cb.slab_again;
     st.cavity_serial += cb.serial;
     st.cavity_sorted += cb.sorted;
   };

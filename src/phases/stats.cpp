@@ -31,7 +31,7 @@ std::string Stats::json() const {
     << ", \"degenerate\": " << seconds_degenerate << ", \"output\": " << seconds_output << "}"
     << ", \"rounds\": " << rounds << ", \"flips23\": " << flips23 << ", \"flips32\": " << flips32
     << ", \"flips44\": " << flips44 << ", \"stars_rebuilt\": " << stars_rebuilt << ", \"degenerate_inserted\": " << degenerate_inserted
-    << ", \"first_batch\": " << first_batch << ", \"cavity_slab\": " << cavity_slab << ", \"cavity_serial\": " << cavity_serial
+    << ", \"first_batch\": " << first_batch << ", \"cavity_slab\": " << cavity_slab << ", \"cavity_slab_again\": " << cavity_slab_again << ", \"cavity_serial\": " << cavity_serial
     << ", \"cavity_sorted\": " << cavity_sorted
     << ", \"located_by_walk\": " << located_by_walk << ", \"located_by_scan\": " << located_by_scan
     << ", \"predicates\": {\"orient_static\": " << orient_static

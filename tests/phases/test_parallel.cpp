@@ -77,6 +77,8 @@ void check_two_steps(Distribution d) {
     opt.threads = threads;
     Triangulation tri = triangulate(xyz.data(), xyz.size() / 3, opt);
     test::expect_links_match_tets(tri, std::string(distribution_name(d)) + " threads " + std::to_string(threads));
+    if (threads == 2)  // the slabs across the runs' borders left points to slabs across theirs
+      EXPECT_GT(tri.stats.cavity_slab_again, 0u) << distribution_name(d);
     if (reference.empty()) {
       VerifyReport rep = verify_delaunay(xyz.data(), xyz.size() / 3, tri.tets.data(), tri.size());
       ASSERT_TRUE(rep.ok) << distribution_name(d) << ": " << rep.summary();
