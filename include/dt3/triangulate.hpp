@@ -71,7 +71,7 @@ struct Stats {
   std::size_t degenerate_inserted = 0;            // points inserted by the cavity fallback
   std::size_t first_batch = 0;  // points of the first batch, inserted one by one into their cavity
   std::size_t cavity_slab = 0;    // cavity kernel: points whose cavity crossed a range border
-  std::size_t cavity_slab_again = 0;  // ... and then a slab border, tried in slabs across it (last batch)
+  std::size_t cavity_slab_again = 0;  // ... and then a slab border, tried in slabs across it
   std::size_t cavity_serial = 0;  // ... and left by the slabs (one run: its slots): one by one
   std::size_t cavity_sorted = 0;  // cavity kernel: cavities with over 126 boundary vertices
   std::size_t located_by_walk = 0;  // pending points relocated by a walk after a flip

@@ -19,8 +19,8 @@
 // and leaves the point for a later pass, having written nothing. Inserting two points in
 // disjoint owned regions at once is the same as inserting them one after the other, so each
 // batch ends exactly Delaunay. The points left are tried again in slabs across the runs'
-// borders (the same rules, with a slab of coordinates for a range of ids), in the last batch
-// again in slabs across the first slabs' borders, then one by one.
+// borders (the same rules, with a slab of coordinates for a range of ids), then in slabs
+// across the first slabs' borders, then one by one.
 // The last batch's first pass runs in two steps with ranges of their own (two_step_pass);
 // the argument holds for each, as no thread writes between them.
 #include "phases/cavity_parallel.hpp"
@@ -239,18 +239,20 @@ void slab_passes(DelaunayState& s, const std::vector<CavityInserter<Range>>& ins
     return;
   }
   out.slab = left.size();
+  if (!last) left.hand_over();  // (the pending list: down to the points left)
   std::vector<SlotBlock> blocks;
   for (const auto& in : ins) in.release_freed(s.free_slots), blocks.push_back(in.unused_block());
   slab_pass(s, blocks, left, spare, out);
   // The points it left lie where a slab border crosses a run border, along a line: a second
   // slab pass across that line (the widest axis of what is left) takes most of them in
   // parallel, on the first's unused blocks (whose lists must live through it). 1M points, 2
-  // threads, points left to serial passes (all batches): uniform 4728 -> 2244, Gaussian
-  // 10104 -> 3545, ball 8077 -> 3151, grid 5046 -> 2361, sphere 2571 -> 1398; the last
-  // batch's slab and serial passes, uniform: 0.117 -> 0.105 s (means of 5 runs, trace
-  // builds). Not for the batches before, whose slab passes go through the whole pending list
-  // each time: there the second one took 10 ms where the serial pass took 5.
-  if (last && left.size() >= 64 * std::size_t(parts)) {
+  // threads, points left to the serial passes: uniform 4728 -> 311, Gaussian 10104 -> 754,
+  // ball 8077 -> 1094, grid 5046 -> 1098, sphere 2571 -> 671; slab and serial passes of the
+  // three parallel batches, uniform: 9.5, 32.9, 110 -> 8.0, 25.6, 112 ms (means of 6 runs,
+  // trace builds). The pending list of a batch but the last is cut down to the points left
+  // first: the passes scan it (without, the second pass cost the second batch 10 ms where its
+  // serial pass had taken 5).
+  if (left.size() >= 64 * std::size_t(parts)) {
     out.slab_again = left.size();
     SpareSlots before = std::move(spare);
     spare = SpareSlots{};

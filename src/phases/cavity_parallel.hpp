@@ -11,7 +11,7 @@ namespace dt3 {
 
 struct CavityBatchStats {
   std::size_t slab = 0;    // points whose cavity crossed a range's border: the second pass
-  std::size_t slab_again = 0;  // ... and then a slab's border too: slabs across it (last batch)
+  std::size_t slab_again = 0;  // ... and then a slab's border too: slabs across it
   std::size_t serial = 0;  // ... and left by the slabs: in one by one
   std::size_t sorted = 0;  // cavities too big for the pairing table, paired by a sort
   std::vector<std::size_t> run_points;  // per run of the first pass, its points (cut by pace;
