@@ -105,7 +105,15 @@ void sort_and_merge(DelaunayState& s, const double* xyz, std::size_t n, const Bo
   tri.duplicates = n - s.orig.size();
   reserve_populated(s.pts, 3 * s.orig.size());
   s.pts.resize(3 * s.orig.size());  // (uninitialized: filled right below)
-  parallel_for(s.rt, s.orig.size(), [&](std::size_t v) {
+  // The input is read in curve order, all over it: each point is fetched 32 ahead, both
+  // lines a point may straddle (1M uniform points, 2 threads: 12 -> 7.5 ms; one line, 8.9-11.7;
+  // 64 ahead, the same).
+  const std::size_t nv = s.orig.size();
+  parallel_for(s.rt, nv, [&](std::size_t v) {
+    if (v + 32 < nv) {
+      const double* p = xyz + 3 * std::size_t{s.orig[v + 32]};
+      __builtin_prefetch(p), __builtin_prefetch(p + 2);
+    }
     for (int k = 0; k < 3; ++k) s.pts[3 * v + k] = xyz[3 * std::size_t{s.orig[v]} + k];
   });
 }
