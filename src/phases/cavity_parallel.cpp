@@ -153,10 +153,11 @@ struct SpareSlots {
 // it (cut at quantiles of the points' coordinate along their widest axis) insert most of them
 // in parallel; only those near where a slab border crosses a run border are left.
 // Slab k's slots are blocks[k], what run k left of its block (the slots of its stopped
-// points, roughly; for a second slab pass, what slab k of the first left), so they need no list (a list of them and its copy for the slabs were 3 MB of the peak at
-// 1M points), topped up where the run used more per point than the batch's rate (without,
-// a sphere shell's serial pass took 5742 points instead of 2039). A slab that runs short
-// leaves its last points to the serial pass.
+// points, roughly; for a second slab pass, what slab k of the first left), so they need no
+// list (a list of them and its copy for the slabs were 3 MB of the peak at 1M points), topped
+// up where the run used more per point than the batch's rate (without, a sphere shell's
+// serial pass took 5742 points instead of 2039). A slab that runs short leaves its last
+// points to the serial pass.
 void slab_pass(DelaunayState& s, const std::vector<SlotBlock>& blocks, LeftPoints& left, SpareSlots& spare,
                CavityBatchStats& out) {
   const int parts = static_cast<int>(blocks.size());
