@@ -76,6 +76,15 @@ class LeftPoints {
       for (std::uint64_t x = ~last_->word(g); x != 0; x &= x - 1)
         f(static_cast<VertexId>(g * LastBatch::kGroup + std::countr_zero(x)));
   }
+  // Every batch but the last: the pending list cut down to the points left (the slab passes
+  // scan it whole, each time; so does hand_over()).
+  void drop_inserted() {
+    std::size_t k = 0;
+    for (VertexId v : s_.pending)
+      if (s_.loc[v] != kInserted) s_.pending[k++] = v;
+    if (k == 0) BigVector<VertexId>().swap(s_.pending);
+    else s_.pending.resize(k);
+  }
   bool is_left(VertexId v) const { return last_ ? !last_->inserted(v) : s_.loc[v] != kInserted; }
   void put_in(VertexId v) {
     if (last_) last_->put_in(v);
@@ -109,14 +118,7 @@ class LeftPoints {
   // The points left to insert_remaining(): in pending, each with its start in loc (created
   // again if the last batch freed it).
   void hand_over() {
-    if (!last_) {
-      std::size_t k = 0;
-      for (VertexId v : s_.pending)
-        if (s_.loc[v] != kInserted) s_.pending[k++] = v;
-      if (k == 0) BigVector<VertexId>().swap(s_.pending);
-      else s_.pending.resize(k);
-      return;
-    }
+    if (!last_) return drop_inserted();
     BigVector<VertexId> list;
     list.reserve(n_);
     candidates([&](VertexId v) { list.push_back(v); });
@@ -240,19 +242,19 @@ void slab_passes(DelaunayState& s, const std::vector<CavityInserter<Range>>& ins
     return;
   }
   out.slab = left.size();
-  if (!last) left.hand_over();  // (the pending list: down to the points left)
+  if (!last) left.drop_inserted();
   std::vector<SlotBlock> blocks;
   for (const auto& in : ins) in.release_freed(s.free_slots), blocks.push_back(in.unused_block());
   slab_pass(s, blocks, left, spare, out);
   // The points it left lie where a slab border crosses a run border, along a line: a second
   // slab pass across that line (the widest axis of what is left) takes most of them in
   // parallel, on the first's unused blocks (whose lists must live through it). 1M points, 2
-  // threads, points left to the serial passes: uniform 4728 -> 311, Gaussian 10104 -> 754,
-  // ball 8077 -> 1094, grid 5046 -> 1098, sphere 2571 -> 671; slab and serial passes of the
-  // three parallel batches, uniform: 9.5, 32.9, 110 -> 8.0, 25.6, 112 ms (means of 6 runs,
-  // trace builds). The pending list of a batch but the last is cut down to the points left
-  // first: the passes scan it (without, the second pass cost the second batch 10 ms where its
-  // serial pass had taken 5).
+  // threads, points left to the serial passes (one run each): uniform 4728 -> 311, Gaussian
+  // 10104 -> 754, ball 8077 -> 1094, grid 5046 -> 1098, sphere 2571 -> 671; slab and serial
+  // passes, uniform (trace builds): the last batch's 0.117 -> 0.105 s (means of 5 runs), the
+  // first and second batches' 9.5, 32.9 -> 8.0, 25.6 ms (means of 6). A batch but the last
+  // drops its inserted points from the pending list first, as the passes scan it (without,
+  // the second pass cost the second batch 10 ms where its serial pass had taken 5).
   if (left.size() >= 64 * std::size_t(parts)) {
     out.slab_again = left.size();
     SpareSlots before = std::move(spare);

@@ -106,8 +106,8 @@ void sort_and_merge(DelaunayState& s, const double* xyz, std::size_t n, const Bo
   reserve_populated(s.pts, 3 * s.orig.size());
   s.pts.resize(3 * s.orig.size());  // (uninitialized: filled right below)
   // The input is read in curve order, all over it: each point is fetched 32 ahead, both
-  // lines a point may straddle (1M uniform points, 2 threads: 12 -> 7.5 ms; one line, 8.9-11.7;
-  // 64 ahead, the same).
+  // lines a point may straddle (1M uniform points, 2 threads: 12 -> 7.5 ms; its first line
+  // only, 8.9 ms 16 ahead and 11.7 ms 32 ahead; both lines 64 ahead, 7.4).
   const std::size_t nv = s.orig.size();
   parallel_for(s.rt, nv, [&](std::size_t v) {
     if (v + 32 < nv) {

@@ -96,9 +96,10 @@ class Predicates {
   // counters; the caller counts them (count_static()) once for many calls, as the cavity
   // kernel's walk and cavity search do. A count per call is a load and a store of one word
   // in thread-local storage, 60 of them per inserted point: counted once per search instead,
-  // 200K uniform points on 1 thread took 0.8% fewer instructions, and 1M (2 threads, 24
+  // 200K uniform points on 1 thread took 0.7% fewer instructions, and 1M (2 threads, 24
   // interleaved runs) 0.994 of the insertion time, 400K (1 thread, pinned; 10 runs, twice)
-  // 0.994 and 0.995. The other stages count as always.
+  // 0.994 and 0.995. The other stages count as always. (The plain calls are these with a
+  // count of their own: counting both words of the tally there would add a store.)
   struct Tally {
     std::uint64_t orient = 0, insphere = 0;
   };
